@@ -1,0 +1,234 @@
+#include "framework/report.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "framework/scene.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace wp::validation {
+namespace {
+
+std::string run_command(const std::string& cmd) {
+  std::array<char, 256> buf{};
+  std::string out;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  if (!pipe) return out;
+  while (fgets(buf.data(), static_cast<int>(buf.size()), pipe.get())) out += buf.data();
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+// The commit the report comes from, and whether the tree differed from it (report/ excluded).
+std::string source_commit() {
+  const std::string dir = WP_SOURCE_DIR;
+  std::string commit = run_command("git -C '" + dir + "' rev-parse --short=12 HEAD 2>/dev/null");
+  if (commit.empty()) return "unknown (not a git checkout)";
+  const std::string dirty =
+      run_command("git -C '" + dir + "' status --porcelain --untracked-files=no -- . ':!report' 2>/dev/null");
+  return dirty.empty() ? commit : commit + " (with uncommitted changes)";
+}
+
+json check_to_json(const Check& c) {
+  return {{"name", c.name}, {"expected", c.expected}, {"actual", c.actual}, {"tolerance", c.tolerance},
+          {"reason", c.reason}, {"pass", c.pass ? json(*c.pass) : json(nullptr)}};
+}
+
+json figure_to_json(const Figure& f, const fs::path& dir) {
+  json series = json::array();
+  for (const auto& s : f.series)
+    series.push_back({{"label", s.label}, {"csv", (dir / s.csv).string()}, {"x", s.x}, {"y", s.y}, {"style", s.style}});
+  return {{"png", (dir / f.file).string()}, {"title", f.title}, {"xlabel", f.xlabel}, {"ylabel", f.ylabel},
+          {"logx", f.logx}, {"logy", f.logy}, {"series", series}};
+}
+
+json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& figures) {
+  const fs::path dir = opt.out_dir / "scenes" / scene.info.id;
+  fs::create_directories(dir);
+  SceneContext ctx(scene.info, dir, opt.data_dir, opt.full);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  try {
+    scene.run(ctx);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<Check> checks = ctx.checks();
+  if (!error.empty()) checks.push_back({"scene ran to completion", "no error", error, "statement", "", false});
+  if (checks.empty()) checks.push_back({"scene has checks", "at least one check", "none", "statement", "", false});
+  json v = {{"scene", scene.info.id}, {"title", scene.info.title}, {"thesis_ref", scene.info.thesis_ref},
+            {"status", scene_status(checks)}, {"checks", json::array()}, {"runtime_s", runtime},
+            {"full", opt.full}, {"thesis_states", ctx.thesis_text()}, {"we_got", ctx.got_text()},
+            {"figures", json::array()}};
+  for (const auto& c : checks) v["checks"].push_back(check_to_json(c));
+  for (const auto& f : ctx.figures()) {
+    v["figures"].push_back(f.file);
+    figures.push_back(figure_to_json(f, dir));
+  }
+  core::write_file_atomic(dir / "verdict.json", v.dump(2) + "\n");
+  return v;
+}
+
+void draw_figures(const json& figures, const fs::path& out_dir) {
+  if (figures.empty()) return;
+  const fs::path spec = out_dir / "figures.tmp.json";
+  core::write_file_atomic(spec, figures.dump());
+  const std::string cmd = "python3 '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec.string() + "'";
+  if (std::system(cmd.c_str()) != 0) std::cerr << "warning: plotting failed (" << cmd << ")\n";
+  fs::remove(spec);
+}
+
+std::string cell(const json& j) {
+  if (j.is_null()) return "-";
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_number_float()) return fmt::format("{:.6g}", j.get<double>());
+  if (j.is_object() && j.contains("atol"))
+    return fmt::format("atol {:.3g}, rtol {:.3g}", j["atol"].get<double>(), j["rtol"].get<double>());
+  return j.dump();
+}
+
+std::string status_badge(const std::string& s) {
+  return s == "pass" ? "**pass**" : s == "fail" ? "**FAIL**" : "**no-data**";
+}
+
+std::string speed_section(const fs::path& bench_json) {
+  std::ifstream in(bench_json);
+  if (!in) return "";
+  json b;
+  try {
+    in >> b;
+  } catch (const std::exception&) {
+    return "";
+  }
+  std::string md = "## Speed against error\n\nGoogle Benchmark (`benchmarks/`), Release build, single thread; " +
+                   fmt::format("machine: {} x {} MHz CPU, {}.\n", b["context"].value("num_cpus", 0),
+                               b["context"].value("mhz_per_cpu", 0), b["context"].value("host_name", "")) +
+                   "Error is measured against the tightest reference of each model (the benchmark's `rel_error` "
+                   "counter; `-` where the row is a reference itself).\n\n"
+                   "| benchmark | what | time per evaluation | relative error |\n|---|---|---|---|\n";
+  for (const auto& r : b["benchmarks"]) {
+    const double t = r.value("real_time", 0.0);
+    const std::string unit = r.value("time_unit", "ns");
+    const std::string err = r.contains("rel_error") ? fmt::format("{:.2e}", r["rel_error"].get<double>()) : "-";
+    md += fmt::format("| `{}` | {} | {:.4g} {} | {} |\n", r.value("name", ""), r.value("label", ""), t, unit, err);
+  }
+  return md + "\n";
+}
+
+void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene>& all) {
+  std::vector<json> verdicts;
+  for (const auto& s : all) {
+    std::ifstream in(opt.out_dir / "scenes" / s.info.id / "verdict.json");
+    if (!in) continue;
+    json v;
+    in >> v;
+    verdicts.push_back(std::move(v));
+  }
+  std::map<std::string, int> counts;
+  json summary = {{"commit", source_commit()}, {"scenes", json::array()}};
+  for (const auto& v : verdicts) {
+    counts[v["status"].get<std::string>()]++;
+    summary["scenes"].push_back({{"scene", v["scene"]}, {"status", v["status"]}, {"runtime_s", v["runtime_s"]},
+                                 {"full", v["full"]}});
+  }
+  summary["counts"] = counts;
+  core::write_file_atomic(opt.out_dir / "summary.json", summary.dump(2) + "\n");
+
+  std::string md = "# wetparticles: reproduction report\n\n";
+  md += "Written by `wetparticles reproduce`; produced by commit `" + summary["commit"].get<std::string>() + "`. ";
+  md += fmt::format("{} scenes: {} pass, {} fail, {} no-data.\n\n", verdicts.size(), counts["pass"], counts["fail"],
+                    counts["no-data"]);
+  md += "| scene | title | status | runtime (s) | mode |\n|---|---|---|---|---|\n";
+  for (const auto& v : verdicts)
+    md += fmt::format("| [{0}](#{0}) | {1} | {2} | {3:.3g} | {4} |\n", v["scene"].get<std::string>(),
+                      v["title"].get<std::string>(), status_badge(v["status"]), v["runtime_s"].get<double>(),
+                      v["full"].get<bool>() ? "full" : "fast");
+  md += "\n" + speed_section(opt.out_dir / "benchmarks.json");
+  for (const auto& v : verdicts) {
+    const std::string id = v["scene"];
+    md += fmt::format("## {}\n\n**{}** ({}). Status: {}; runtime {:.3g} s.\n\n", id, v["title"].get<std::string>(),
+                      v["thesis_ref"].get<std::string>(), status_badge(v["status"]), v["runtime_s"].get<double>());
+    for (const auto& f : v["figures"]) md += fmt::format("![{0}](scenes/{0}/{1})\n\n", id, f.get<std::string>());
+    if (!v["thesis_states"].empty()) {
+      md += "*The thesis states:*\n\n";
+      for (const auto& t : v["thesis_states"]) md += "- " + t.get<std::string>() + "\n";
+      md += "\n";
+    }
+    if (!v["we_got"].empty()) {
+      md += "*We got:*\n\n";
+      for (const auto& t : v["we_got"]) md += "- " + t.get<std::string>() + "\n";
+      md += "\n";
+    }
+    md += "| check | expected | actual | tolerance | pass | reason |\n|---|---|---|---|---|---|\n";
+    for (const auto& c : v["checks"])
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", c["name"].get<std::string>(), cell(c["expected"]),
+                        cell(c["actual"]), cell(c["tolerance"]),
+                        c["pass"].is_null() ? "no-data" : (c["pass"].get<bool>() ? "yes" : "**no**"),
+                        c["reason"].get<std::string>());
+    md += "\n";
+  }
+  core::write_file_atomic(opt.out_dir / "REPORT.md", md);
+}
+
+}  // namespace
+
+std::string scene_status(const std::vector<Check>& checks) {
+  bool missing = false;
+  for (const auto& c : checks) {
+    if (c.pass && !*c.pass) return "fail";
+    if (!c.pass) missing = true;
+  }
+  return missing ? "no-data" : "pass";
+}
+
+int reproduce(const ReproduceOptions& options) {
+  ReproduceOptions opt = options;
+  if (opt.data_dir.empty()) opt.data_dir = WP_DATA_DIR;
+  const auto all = registered_scenes();
+  std::vector<RegisteredScene> chosen;
+  for (const auto& id : opt.scene_ids) {
+    auto it = std::find_if(all.begin(), all.end(), [&](const auto& s) { return s.info.id == id; });
+    if (it == all.end()) {
+      std::string known;
+      for (const auto& s : all) known += (known.empty() ? "" : ", ") + s.info.id;
+      throw core::ParameterError("--scene", id, "{" + known + "}");
+    }
+    chosen.push_back(*it);
+  }
+  if (opt.scene_ids.empty()) chosen = all;
+  fs::create_directories(opt.out_dir);
+  json figures = json::array();
+  int failed = 0;
+  for (const auto& s : chosen) {
+    if (opt.verbose) std::cerr << "scene " << s.info.id << " ... " << std::flush;
+    const json v = run_one(s, opt, figures);
+    failed += v["status"] == "fail";
+    if (opt.verbose) std::cerr << v["status"].get<std::string>() << fmt::format(" ({:.2f} s)\n", v["runtime_s"].get<double>());
+  }
+  draw_figures(figures, opt.out_dir);
+  if (!opt.benchmark_exe.empty() && fs::exists(opt.benchmark_exe)) {
+    if (opt.verbose) std::cerr << "benchmarks ... " << std::flush;
+    const fs::path tmp = opt.out_dir / "benchmarks.json.tmp";
+    const std::string cmd = "'" + opt.benchmark_exe.string() + "' --benchmark_min_time=0.05 --benchmark_out_format=json"
+                            " --benchmark_out='" + tmp.string() + "' > /dev/null";
+    if (std::system(cmd.c_str()) == 0) fs::rename(tmp, opt.out_dir / "benchmarks.json");
+    if (opt.verbose) std::cerr << "done\n";
+  }
+  write_report(opt, all);
+  return failed;
+}
+
+}  // namespace wp::validation

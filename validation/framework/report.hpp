@@ -1,0 +1,27 @@
+#pragma once
+// The reproduce pipeline: run scenes, write each scene's verdict.json, draw every figure in one
+// plotting call, and rebuild REPORT.md and summary.json from all verdicts in the output folder.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "framework/scene.hpp"
+
+namespace wp::validation {
+
+struct ReproduceOptions {
+  std::vector<std::string> scene_ids;  // empty: every registered scene
+  std::filesystem::path out_dir = "report";
+  std::filesystem::path data_dir;      // default: the source tree's data/
+  bool full = false;
+  std::filesystem::path benchmark_exe; // if set and present: its JSON output feeds the speed table
+  bool verbose = true;                 // one progress line per scene on stderr
+};
+
+// Returns the number of scenes whose status is "fail".
+int reproduce(const ReproduceOptions& options);
+
+// Scene status from its checks: "fail" if any fails, else "no-data" if any lacks data, else "pass".
+std::string scene_status(const std::vector<Check>& checks);
+
+}  // namespace wp::validation
