@@ -73,7 +73,7 @@ inline std::array<wp::coker::CurveSummary, 3> run_films(SceneContext& ctx, const
                    exact.last_sticky_time > last_times[i] && exact.last_sticky_time <= last_times[i] + thesis_step,
                    "the grid can only bracket the root h(t) = h_a to one step");
     ctx.check_true("exact peak >= grid peak, within one grid step of it, h0 = " + l,
-                   fmt::format(">= {:.4f} m/s at |t - {:g}| < {:g}", grid[i].peak_velocity, grid[i].peak_time, thesis_step),
+                   fmt::format(">= {:.4f} m/s at abs(t - {:g}) < {:g}", grid[i].peak_velocity, grid[i].peak_time, thesis_step),
                    fmt::format("{:.4f} m/s at t = {:.5f}", exact.peak_velocity, exact.peak_time),
                    exact.peak_velocity >= grid[i].peak_velocity &&
                        std::abs(exact.peak_time - grid[i].peak_time) < thesis_step,
