@@ -28,7 +28,7 @@ struct CollisionParams {
   double film = 10e-6;            // h0, m
   double restitution = 0.9;       // e, dry
   FinalSeparation final_separation = FinalSeparation::half_rupture;
-  BridgeVolumeRule volume_rule = BridgeVolumeRule::film_cap;
+  BridgeVolumeRule volume_rule = BridgeVolumeRule::whole_coating;  // chosen on evidence: see scene bridge-volume-sensitivity
   std::optional<double> bridge_volume;  // V_b, m^3; when set it overrides volume_rule
 };
 
