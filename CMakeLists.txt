@@ -15,7 +15,9 @@ option(WP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 
 # Warnings on, for our own targets only (imported targets are SYSTEM).
 add_library(wp_warnings INTERFACE)
-target_compile_options(wp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-restrict: GCC 12 reports false positives in std::string operator+ at -O3 (GCC bug 105651).
+target_compile_options(wp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(WP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -86,14 +86,20 @@ void draw_figures(const json& figures, const fs::path& out_dir) {
   if (figures.empty()) return;
   const fs::path spec = out_dir / "figures.tmp.json";
   core::write_file_atomic(spec, figures.dump());
-  const std::string cmd = "python3 '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec.string() + "'";
+  const std::string cmd = std::string(WP_PYTHON) + " '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec.string() + "'";
   if (std::system(cmd.c_str()) != 0) std::cerr << "warning: plotting failed (" << cmd << ")\n";
   fs::remove(spec);
 }
 
+// Markdown table cells: a '|' would end the cell.
+std::string escape(std::string s) {
+  for (std::size_t i = s.find('|'); i != std::string::npos; i = s.find('|', i + 2)) s.replace(i, 1, "\\|");
+  return s;
+}
+
 std::string cell(const json& j) {
   if (j.is_null()) return "-";
-  if (j.is_string()) return j.get<std::string>();
+  if (j.is_string()) return escape(j.get<std::string>());
   if (j.is_number_float()) return fmt::format("{:.6g}", j.get<double>());
   if (j.is_object() && j.contains("atol"))
     return fmt::format("atol {:.3g}, rtol {:.3g}", j["atol"].get<double>(), j["rtol"].get<double>());
@@ -174,10 +180,10 @@ void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene
     }
     md += "| check | expected | actual | tolerance | pass | reason |\n|---|---|---|---|---|---|\n";
     for (const auto& c : v["checks"])
-      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", c["name"].get<std::string>(), cell(c["expected"]),
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", escape(c["name"]), cell(c["expected"]),
                         cell(c["actual"]), cell(c["tolerance"]),
                         c["pass"].is_null() ? "no-data" : (c["pass"].get<bool>() ? "yes" : "**no**"),
-                        c["reason"].get<std::string>());
+                        escape(c["reason"]));
     md += "\n";
   }
   core::write_file_atomic(opt.out_dir / "REPORT.md", md);

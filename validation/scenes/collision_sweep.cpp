@@ -27,7 +27,7 @@ std::vector<SweepPoint> viscosity_sweep(const collision::CollisionParams& base, 
   return out;
 }
 
-std::vector<Column> sweep_columns(const std::vector<SweepPoint>& s) {
+std::vector<Column> sweep_columns(const std::vector<SweepPoint>& s, bool with_numerical) {
   std::vector<Column> cols = {{"mu (Pa s)", {}},           {"Ca (-)", {}},
                               {"u_general (m/s)", {}},     {"u_numerical (m/s)", {}},
                               {"u_viscous_limit (m/s)", {}}, {"u_capillary_limit (m/s)", {}},
@@ -38,6 +38,7 @@ std::vector<Column> sweep_columns(const std::vector<SweepPoint>& s) {
                           p.capillary_limit, p.stokes_2_24,      p.stokes_2_29, p.stokes_2_30};
     for (std::size_t i = 0; i < cols.size(); ++i) cols[i].values.push_back(row[i]);
   }
+  if (!with_numerical) cols.erase(cols.begin() + 3);
   return cols;
 }
 

@@ -18,7 +18,8 @@ struct SweepPoint {
 // n viscosities log-spaced over Table 2-1's range; `numerical` only if with_numerical.
 std::vector<SweepPoint> viscosity_sweep(const collision::CollisionParams& base, int n, bool with_numerical);
 
-std::vector<Column> sweep_columns(const std::vector<SweepPoint>& s);
+// The sweep as CSV columns (with the numerical column only if it was computed).
+std::vector<Column> sweep_columns(const std::vector<SweepPoint>& s, bool with_numerical);
 
 // Largest relative difference |a/b - 1| over the points where pred(point) holds (0 if none).
 template <class A, class B, class Pred>
