@@ -5,6 +5,7 @@
 #include "collision/equation_of_motion.hpp"
 #include "command.hpp"
 #include "core/constants.hpp"
+#include "core/validate.hpp"
 
 namespace {
 
@@ -22,6 +23,7 @@ struct Options {
 
 nlohmann::json evaluate(const Options& o) {
   CollisionParams p = o.p;
+  wp::core::require_range("--contact-angle-deg", o.contact_angle_deg, 0.0, 90.0, false, true);
   p.contact_angle = wp::core::deg_to_rad(o.contact_angle_deg);
   if (o.bridge_volume_given) p.bridge_volume = o.bridge_volume;
   const Collision c(p);

@@ -2,6 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE WP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER WP_TEST_SOURCES EXCLUDE REGEX "/tests/package/")  # a separate consumer project
 add_executable(wp_tests ${WP_TEST_SOURCES})
 target_include_directories(wp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wp_tests PRIVATE wp_validation wetparticles GTest::gtest_main GSL::gsl Ceres::ceres wp_warnings)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <tuple>
 
 #include "collision/bridge_forces.hpp"
 #include "collision/energy_model.hpp"
@@ -44,34 +45,41 @@ struct StageEnd {
   long steps;
 };
 
-// Integrates until one of the events g_i(y) changes sign from positive; the crossing is located
-// on the dense output by bisection until the bracket in t is below the event tolerance.
+// Integrates until one of the events g_i(y) changes sign from positive and returns the earliest
+// crossing, located on the dense output by bisection until D is pinned to event_tol (relative).
+// An event can fire and un-fire within one step (the rebound passing h1 and falling back), so
+// after locating one event the others are checked at its time and the earliest one wins.
 template <class Events>
 StageEnd integrate_until(const EquationOfMotion& rhs, MotionState y0, double dt0, const NumericalOptions& opt,
                          const Events& events) {
   DenseStepper stepper = odeint::make_dense_output(opt.abs_tol, opt.rel_tol, odeint::runge_kutta_dopri5<MotionState>());
   stepper.initialize(y0, 0.0, dt0);
-  std::array<double, Events::size()> g{};
+  auto locate = [&](int i, double lo, MotionState ylo, double hi, MotionState yhi) {
+    MotionState ym = yhi;
+    while (std::abs(yhi[0] - ylo[0]) > opt.event_tol * std::abs(yhi[0]) && hi - lo > 4e-16 * hi) {
+      const double mid = 0.5 * (lo + hi);
+      stepper.calc_state(mid, ym);
+      if (events(i, ym) > 0.0) {
+        lo = mid, ylo = ym;
+      } else {
+        hi = mid, yhi = ym;
+      }
+    }
+    return std::pair{hi, yhi};
+  };
   for (long step = 1; step <= opt.max_steps; ++step) {
     stepper.do_step(std::cref(rhs));
-    const MotionState& y = stepper.current_state();
-    for (int i = 0; i < static_cast<int>(g.size()); ++i) {
-      if (events(i, y) > 0.0) continue;
-      // Bisect on the dense output until D is pinned to event_tol (relative) or t to round-off.
-      double lo = stepper.previous_time(), hi = stepper.current_time();
-      MotionState ylo = stepper.previous_state(), ym = y;
-      MotionState yhi = y;
-      while (std::abs(yhi[0] - ylo[0]) > opt.event_tol * std::abs(yhi[0]) && hi - lo > 4e-16 * hi) {
-        const double mid = 0.5 * (lo + hi);
-        stepper.calc_state(mid, ym);
-        if (events(i, ym) > 0.0) {
-          lo = mid, ylo = ym;
-        } else {
-          hi = mid, yhi = ym;
-        }
+    for (int i = 0; i < static_cast<int>(Events::size()); ++i) {
+      if (events(i, stepper.current_state()) > 0.0) continue;
+      const double t0 = stepper.previous_time();
+      const MotionState y_prev = stepper.previous_state();
+      auto [t, y] = locate(i, t0, y_prev, stepper.current_time(), stepper.current_state());
+      for (int j = 0; j < static_cast<int>(Events::size()); ++j) {
+        if (j == i || events(j, y) > 0.0) continue;
+        std::tie(t, y) = locate(j, t0, y_prev, t, y);
+        i = j;
       }
-      ym = yhi;
-      return {ym, hi, i, step};
+      return {y, t, i, step};
     }
   }
   throw core::SolverError("collision integration: no event within max_steps = " + std::to_string(opt.max_steps));
@@ -153,21 +161,25 @@ CriticalVelocityResult critical_velocity_numerical(const Collision& c, const Num
     if (r.outcome == Outcome::stopped_in_rebound) return -(h1 - r.stop_distance) / (h1 - ha);
     return -1.0;
   };
-  // Bracket around the analytic value, widening by factors of 2.
+  // Bracket around the analytic value, widening by factors of 2. If even a vanishing approach
+  // speed rebounds (the capillary work gained on approach exceeds what the rebound to h1 needs,
+  // possible when h1 < h0), there is no coalescence and the critical velocity is 0.
   double lo = critical_velocity(c), hi = lo;
   if (!(lo > 0.0) || !std::isfinite(lo)) throw core::SolverError("critical velocity: analytic estimate is not positive");
-  int widen = 0;
-  while (phi(lo) >= 0.0 && ++widen < 60) lo *= 0.5;
-  while (phi(hi) <= 0.0 && ++widen < 120) hi *= 2.0;
-  if (widen >= 120) throw core::SolverError("critical velocity: no sign change found");
-
+  for (int i = 0; phi(lo) >= 0.0; ++i, lo *= 0.5)
+    if (i == 60) return {0.0, 0, steps};
+  for (int i = 0; phi(hi) <= 0.0; ++i, hi *= 2.0)
+    if (i == 60) throw core::SolverError("critical velocity: no rebound found up to 2^60 x the analytic estimate");
+  static const bool gsl_handler_off = (gsl_set_error_handler_off(), true);  // errors come back as status codes
+  (void)gsl_handler_off;
   gsl_function F{[](double x, void* ctx) { return (*static_cast<std::function<double(double)>*>(ctx))(x); }, &phi};
   std::unique_ptr<gsl_root_fsolver, void (*)(gsl_root_fsolver*)> s(gsl_root_fsolver_alloc(gsl_root_fsolver_brent),
                                                                    gsl_root_fsolver_free);
-  gsl_root_fsolver_set(s.get(), &F, lo, hi);
-  int it = 0, status = GSL_CONTINUE;
+  int status = gsl_root_fsolver_set(s.get(), &F, lo, hi);
+  int it = 0;
+  if (status == GSL_SUCCESS) status = GSL_CONTINUE;
   while (status == GSL_CONTINUE && ++it < 200) {
-    gsl_root_fsolver_iterate(s.get());
+    if ((status = gsl_root_fsolver_iterate(s.get())) != GSL_SUCCESS) break;
     status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s.get()), gsl_root_fsolver_x_upper(s.get()), 0.0, rel_tol);
   }
   if (status != GSL_SUCCESS) throw core::SolverError("critical velocity: root finding did not converge");

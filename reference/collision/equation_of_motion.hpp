@@ -48,7 +48,8 @@ struct NumericalCollision {
 NumericalCollision integrate_collision(const Collision& c, double u0, const NumericalOptions& opt = {});
 
 // The u0 whose rebound stops exactly at h1, by bracketed root finding (GSL Brent) on the
-// continuous function "e' if it escapes, else -(h1 - D_stop)/(h1 - ha)".
+// continuous function "e' if it escapes, else -(h1 - D_stop)/(h1 - ha)". Returns 0 when every
+// approach speed rebounds (no coalescence at all).
 struct CriticalVelocityResult {
   double velocity;  // m/s
   int iterations;

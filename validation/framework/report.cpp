@@ -124,9 +124,9 @@ std::string speed_section(const fs::path& bench_json) {
                                b["context"].value("mhz_per_cpu", 0), b["context"].value("host_name", "")) +
                    "Error is measured against the tightest reference of each model (the benchmark's `rel_error` "
                    "counter; `-` where the row is a reference itself).\n\n"
-                   "| benchmark | what | time per evaluation | relative error |\n|---|---|---|---|\n";
+                   "| benchmark | what | CPU time per evaluation | relative error |\n|---|---|---|---|\n";
   for (const auto& r : b["benchmarks"]) {
-    const double t = r.value("real_time", 0.0);
+    const double t = r.value("cpu_time", 0.0);  // CPU time: the machine may be shared
     const std::string unit = r.value("time_unit", "ns");
     const std::string err = r.contains("rel_error") ? fmt::format("{:.2e}", r["rel_error"].get<double>()) : "-";
     md += fmt::format("| `{}` | {} | {:.4g} {} | {} |\n", r.value("name", ""), r.value("label", ""), t, unit, err);
