@@ -7,6 +7,6 @@ add_executable(wp_tests ${WP_TEST_SOURCES})
 target_include_directories(wp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wp_tests PRIVATE wp_validation wetparticles GTest::gtest_main GSL::gsl Ceres::ceres wp_warnings)
 target_compile_definitions(wp_tests PRIVATE WP_CLI="$<TARGET_FILE:wetparticles_cli>"
-  WP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  WP_DATA_DIR_FOR_TESTS="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(wp_tests wetparticles_cli)
 gtest_discover_tests(wp_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
