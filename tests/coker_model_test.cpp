@@ -137,6 +137,7 @@ TEST(CokerCritical, Equals229WithAEqualToFilmAndViscousLimit) {
   wp::collision::CollisionParams c;
   c.radius = 75e-6, c.density = 1500, c.viscosity = cp.viscosity, c.surface_tension = 0, c.roughness = ha;
   c.film = cp.film, c.final_separation = wp::collision::FinalSeparation::film;
+  c.volume_rule = wp::collision::BridgeVolumeRule::film_cap;  // 3-8 (Chapter 2's default differs)
   const double viscous = wp::collision::critical_velocity_viscous_limit(wp::collision::Collision(c));
   EXPECT_NEAR(cp.critical_velocity, viscous, 1e-12 * viscous);  // 3-3 = k (L0 + L1/e) with L1 = L0
 }
@@ -207,7 +208,7 @@ TEST(CokerCritical, DriedOutAndBadTime) {
 
 TEST(CokerCritical, ParametersValidatedOnConstruction) {
   CokerParams p;
-  p.film = 80 * um;
+  p.film = 8e-5;
   EXPECT_EQ(message_of([&] { CokerModel{p}; }), "film = 8e-05 is outside the allowed range (0, 7.5e-05)");
   p = {};
   p.restitution = 0.0;

@@ -51,15 +51,16 @@ double brent_root(Fn fn, double lo, double hi, double tol) {
   return gsl_root_fsolver_root(s.get());
 }
 
-// GSL Brent minimizer of fn on [lo, hi] from guess m with fn(m) < fn(lo), fn(hi).
-double brent_min(Fn fn, double m, double lo, double hi, double tol) {
+// GSL Brent minimizer of fn on [lo, hi] from guess m with fn(m) < fn(lo), fn(hi), to a relative width rel_tol
+// (below sqrt(machine epsilon) the flat minimum cannot be resolved: the iteration would stall).
+double brent_min(Fn fn, double m, double lo, double hi, double rel_tol) {
   gsl_function F{&call, &fn};
   std::unique_ptr<gsl_min_fminimizer, void (*)(gsl_min_fminimizer*)> s(
       gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent), gsl_min_fminimizer_free);
   if (gsl_min_fminimizer_set(s.get(), &F, m, lo, hi) != GSL_SUCCESS) throw core::SolverError("coker: peak bracket rejected");
   for (int it = 0; it < 200; ++it) {
     gsl_min_fminimizer_iterate(s.get());
-    if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(s.get()), gsl_min_fminimizer_x_upper(s.get()), tol, 0.0) ==
+    if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(s.get()), gsl_min_fminimizer_x_upper(s.get()), 0.0, rel_tol) ==
         GSL_SUCCESS)
       break;
   }
@@ -67,7 +68,7 @@ double brent_min(Fn fn, double m, double lo, double hi, double tol) {
 }
 
 constexpr double time_tol = 1e-12;  // root: absolute, in normalized time
-constexpr double peak_tol = 1e-9;   // peak: u* is flat there, so its error is ~ (1e-9)^2 relative
+constexpr double peak_rel_tol = 1e-7;  // peak time, relative: u* is flat there, its error is ~ (1e-7)^2
 }  // namespace
 
 CokerModel::CokerModel(const CokerParams& p) : p_(p), thick_(p.thickness) {
@@ -164,7 +165,7 @@ CurveSummary CokerModel::exact_summary() const {
   }
   double t_peak = end * best / n;
   if (best > 0 && best < n)
-    t_peak = brent_min([&u](double t) { return -u(t); }, t_peak, end * (best - 1) / n, end * (best + 1) / n, peak_tol);
+    t_peak = brent_min([&u](double t) { return -u(t); }, t_peak, end * (best - 1) / n, end * (best + 1) / n, peak_rel_tol);
   s.peak_time = t_peak;
   s.at_peak = at(t_peak);
   s.peak_velocity = s.at_peak.critical_velocity;

@@ -19,12 +19,27 @@ T final_film_um(const T* x, double h0_um) {
   return pow(pow(T(h0_um), x[0]) - x[1], 1.0 / x[0]);
 }
 
+// The model's value of each kind of datum, x = (p, c, q), lengths in um.
+template <typename T>
+T model_yield(const T* x, const YieldDatum& d) {
+  return final_film_um(x, d.film / um) / (d.film / um);
+}
+template <typename T>
+T model_roughness_um(const T* x, const RoughnessDatum& d) {
+  return d.initial_roughness / um + 0.5 * final_film_um(x, d.film / um);
+}
+// t where h(t) = h_a: ((h0^p - h_a^p) / c)^(1/q)
+template <typename T>
+T model_cutoff(const T* x, const CutoffDatum& d) {
+  using std::pow;
+  return pow((pow(T(d.film / um), x[0]) - pow(T(d.roughness / um), x[0])) / x[1], 1.0 / x[2]);
+}
+
 struct YieldResidual {
   YieldDatum d;
   template <typename T>
   bool operator()(const T* x, T* r) const {
-    const double h0 = d.film / um;
-    r[0] = (final_film_um(x, h0) / h0 - d.yield) / d.sigma;
+    r[0] = (model_yield(x, d) - d.yield) / d.sigma;
     return true;
   }
 };
@@ -32,18 +47,15 @@ struct RoughnessResidual {
   RoughnessDatum d;
   template <typename T>
   bool operator()(const T* x, T* r) const {
-    r[0] = (d.initial_roughness / um + 0.5 * final_film_um(x, d.film / um) - d.roughness / um) / (d.sigma / um);
+    r[0] = (model_roughness_um(x, d) - d.roughness / um) / (d.sigma / um);
     return true;
   }
 };
-// t where h(t) = h_a: ((h0^p - h_a^p) / c)^(1/q)
 struct CutoffResidual {
   CutoffDatum d;
   template <typename T>
   bool operator()(const T* x, T* r) const {
-    using std::pow;
-    const T tc = pow((pow(T(d.film / um), x[0]) - pow(T(d.roughness / um), x[0])) / x[1], 1.0 / x[2]);
-    r[0] = (tc - d.time) / d.sigma;
+    r[0] = (model_cutoff(x, d) - d.time) / d.sigma;
     return true;
   }
 };
@@ -68,22 +80,9 @@ ThicknessConstraints thickness_constraints() {
 std::vector<double> constraint_values(const ThicknessCoefficients& k, const ThicknessConstraints& c) {
   const std::vector<double> x = as_vector(k);
   std::vector<double> out;
-  double r = 0.0;
-  for (auto d : c.yields) {
-    d.yield = 0.0, d.sigma = 1.0;
-    YieldResidual{d}(x.data(), &r);
-    out.push_back(r);
-  }
-  for (auto d : c.roughness) {
-    d.roughness = 0.0, d.sigma = um;
-    RoughnessResidual{d}(x.data(), &r);
-    out.push_back(r * um);
-  }
-  for (auto d : c.cutoffs) {
-    d.time = 0.0, d.sigma = 1.0;
-    CutoffResidual{d}(x.data(), &r);
-    out.push_back(r);
-  }
+  for (const auto& d : c.yields) out.push_back(model_yield(x.data(), d));
+  for (const auto& d : c.roughness) out.push_back(model_roughness_um(x.data(), d) * um);
+  for (const auto& d : c.cutoffs) out.push_back(model_cutoff(x.data(), d));
   return out;
 }
 
