@@ -3,6 +3,8 @@
 #include <memory>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "coker/agglomerate.hpp"
 #include "coker/critical_velocity.hpp"
 #include "coker/flow_regions.hpp"
@@ -42,6 +44,16 @@ nlohmann::json point_json(const wp::coker::CriticalPoint& cp) {
           {"critical_velocity", cp.critical_velocity}};
 }
 
+// How far the fitted viscosity law is from 3-4 at the thesis's nodes: the output jumps by about this there.
+std::string arrhenius_note() {
+  using namespace wp::coker;
+  std::string note = "fitted viscosity growth rate vs 3-4 at 400/503/530 C:";
+  for (const double tc : thesis::reaction_temperatures_c)
+    note += fmt::format(" {:+.1f} %", 100 * (thesis_temperature_model().arrhenius(tc).viscosity.slope /
+                                              thesis::viscosity_3_4(tc).slope - 1.0));
+  return note + " (3-4 is not Arrhenius in real time; see scene coker-fits)";
+}
+
 void run(const CokerOptions& o) {
   using namespace wp::coker;
   validate(o);
@@ -56,6 +68,7 @@ void run(const CokerOptions& o) {
   nlohmann::json r;
   r["temperature_c"] = o.temperature_c;
   r["model"] = to_string(rc.source);
+  if (rc.source != ViscositySource::thesis_correlation) r["model_note"] = arrhenius_note();
   r["film"] = p.film;
   r["roughness"] = model.roughness();
   r["roughness_rule"] = o.roughness_um ? "--roughness-um" : "3.3.2: 6.5 um + h(1)/2";
