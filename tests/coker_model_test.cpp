@@ -115,13 +115,13 @@ TEST(CokerCritical, ThesisNumbersOnTheGrid) {
   // Independent evaluation (Python, same reading) of the 30 um peaks on the 0.01 grid.
   const CurveSummary s503 = printed(503.0, 30.0).grid_summary(0.01);
   EXPECT_NEAR(s503.peak_velocity, 2.5072535422336975, 1e-9);
-  EXPECT_NEAR(s503.peak_time, 0.07, 1e-12);
-  EXPECT_NEAR(s503.last_sticky_time, 0.22, 1e-12);
+  EXPECT_EQ(s503.peak_time, 0.07);  // grid times are i / 100, exactly the printed decimals
+  EXPECT_EQ(s503.last_sticky_time, 0.22);
   EXPECT_NEAR(printed(530.0, 30.0).grid_summary(0.01).peak_velocity, 1.7488050979784786, 1e-9);
   EXPECT_NEAR(printed(400.0, 30.0).grid_summary(0.01).peak_velocity, 2.208748062857452, 1e-9);
   const CurveSummary s15 = printed(503.0, 15.0).grid_summary(0.01);
-  EXPECT_NEAR(s15.peak_time, 0.01, 1e-12);
-  EXPECT_NEAR(s15.last_sticky_time, 0.02, 1e-12);
+  EXPECT_EQ(s15.peak_time, 0.01);
+  EXPECT_EQ(s15.last_sticky_time, 0.02);
 }
 
 TEST(CokerCritical, Equals229WithAEqualToFilmAndViscousLimit) {

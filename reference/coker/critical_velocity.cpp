@@ -4,6 +4,7 @@
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_roots.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -113,10 +114,11 @@ CriticalPoint CokerModel::at(double t) const {
 
 std::vector<CriticalPoint> CokerModel::grid_curve(double step) const {
   core::require_range("time step", step, 0.0, 1.0, true, false);
-  const auto n = static_cast<long>(std::floor(1.0 / step + 1e-9));
+  const double per_unit = 1.0 / step;  // t_i = i / per_unit: exactly 0.07 for i = 7, step 0.01 (7 * 0.01 is not)
+  const auto n = static_cast<long>(std::floor(per_unit + 1e-9));
   std::vector<CriticalPoint> curve;
   curve.reserve(static_cast<std::size_t>(n) + 1);
-  for (long i = 0; i <= n; ++i) curve.push_back(at(static_cast<double>(i) * step));
+  for (long i = 0; i <= n; ++i) curve.push_back(at(std::min(1.0, static_cast<double>(i) / per_unit)));
   return curve;
 }
 

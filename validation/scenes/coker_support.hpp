@@ -42,7 +42,7 @@ inline std::string um_label(double film_um) { return fmt::format("{:g}um", film_
 // Figs 3-3..3-5 (3.4.1): the peak and cut-off times shared by the three temperatures.
 inline constexpr std::array<double, 3> peak_times{0.01, 0.03, 0.07};  // 3.4.1, bullet 3
 inline constexpr std::array<double, 3> last_times{0.02, 0.08, 0.22};  // 3.4.1, bullet 4
-inline const std::string grid_reason = "the thesis reads it off its grid of step 0.01; grid times are exact multiples";
+inline const std::string grid_reason = "the thesis reads it off its grid of step 0.01; grid times i / 100 are the printed decimals exactly";
 
 struct FigureSpec {
   double temperature_c;
@@ -65,8 +65,8 @@ inline std::array<wp::coker::CurveSummary, 3> run_films(SceneContext& ctx, const
     write_curve(ctx, "fine_" + l + ".csv", model.grid_curve(fine));
     fig.series.push_back({"h0 = " + l + " (grid 0.01)", "grid_" + l + ".csv", "t (-)", "u_crit (m/s)", "points"});
     fig.series.push_back({"h0 = " + l + fmt::format(" (step {:g})", fine), "fine_" + l + ".csv", "t (-)", "u_crit (m/s)"});
-    ctx.check_close("peak time on the grid, h0 = " + l, peak_times[i], grid[i].peak_time, core::Tolerance{1e-9, 0}, grid_reason);
-    ctx.check_close("last sticky grid time, h0 = " + l, last_times[i], grid[i].last_sticky_time, core::Tolerance{1e-9, 0},
+    ctx.check_close("peak time on the grid, h0 = " + l, peak_times[i], grid[i].peak_time, core::Tolerance{0, 0}, grid_reason);
+    ctx.check_close("last sticky grid time, h0 = " + l, last_times[i], grid[i].last_sticky_time, core::Tolerance{0, 0},
                     grid_reason);
     ctx.check_true("exact end of stickiness in (last grid time, next grid time], h0 = " + l,
                    fmt::format("in ({:g}, {:g}]", last_times[i], last_times[i] + thesis_step), exact.last_sticky_time,
