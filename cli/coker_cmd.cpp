@@ -59,9 +59,9 @@ void run(const CokerOptions& o) {
   validate(o);
   const ReactionConditions rc = thesis_temperature_model().at(o.temperature_c, o.extrapolate);
   CokerParams p;
-  p.film = o.film_um * 1e-6;
+  p.film = o.film_um / 1e6;  // um -> m, correctly rounded (30 um prints as 3e-05)
   p.viscosity = rc.viscosity;
-  if (o.roughness_um) p.roughness = *o.roughness_um * 1e-6;
+  if (o.roughness_um) p.roughness = *o.roughness_um / 1e6;
   const CokerModel model(p);
   const CurveSummary exact = model.exact_summary();
   const CurveSummary grid = model.grid_summary(0.01);
