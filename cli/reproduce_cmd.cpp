@@ -27,6 +27,8 @@ void add_reproduce(CLI::App& app) {
   sub->add_flag("--full", opt->full, "Thesis resolution and run lengths instead of the fast defaults");
   sub->add_flag("--no-benchmarks", *no_bench, "Skip the speed-against-error benchmarks");
   sub->add_flag("--list", *list, "List the registered scenes and exit");
+  sub->add_flag("--resume", opt->resume,
+                "Skip scenes whose verdict this commit already wrote in this mode (an interrupted run goes on)");
   sub->callback([opt, no_bench, list] {
     if (*list) {
       for (const auto& s : wp::validation::registered_scenes())

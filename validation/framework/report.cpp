@@ -54,7 +54,8 @@ json figure_to_json(const Figure& f, const fs::path& dir) {
           {"logx", f.logx}, {"logy", f.logy}, {"series", series}};
 }
 
-json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& figures) {
+json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, const std::string& commit, json& figures,
+             std::vector<std::string>& input_errors) {
   const fs::path dir = opt.out_dir / "scenes" / scene.info.id;
   fs::create_directories(dir);
   SceneContext ctx(scene.info, dir, opt.data_dir, opt.full);
@@ -62,6 +63,9 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& fi
   std::string error;
   try {
     scene.run(ctx);
+  } catch (const core::InputError& e) {  // a broken data file: the user can fix it, exit 2 at the end
+    error = e.what();
+    input_errors.push_back(scene.info.id + ": " + error);
   } catch (const std::exception& e) {
     error = e.what();
   }
@@ -71,7 +75,7 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& fi
   if (checks.empty()) checks.push_back({"scene has checks", "at least one check", "none", "statement", "", false});
   json v = {{"scene", scene.info.id}, {"title", scene.info.title}, {"thesis_ref", scene.info.thesis_ref},
             {"status", scene_status(checks)}, {"checks", json::array()}, {"runtime_s", runtime},
-            {"full", opt.full}, {"thesis_states", ctx.thesis_text()}, {"we_got", ctx.got_text()},
+            {"full", opt.full}, {"commit", commit}, {"thesis_states", ctx.thesis_text()}, {"we_got", ctx.got_text()},
             {"figures", json::array()}};
   for (const auto& c : checks) v["checks"].push_back(check_to_json(c));
   for (const auto& f : ctx.figures()) {
@@ -80,6 +84,20 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& fi
   }
   core::write_file_atomic(dir / "verdict.json", v.dump(2) + "\n");
   return v;
+}
+
+// With --resume: a scene whose verdict was written by this commit in this mode is not run again.
+bool already_done(const ReproduceOptions& opt, const std::string& id, const std::string& commit) {
+  std::ifstream in(opt.out_dir / "scenes" / id / "verdict.json");
+  if (!in) return false;
+  try {
+    json v;
+    in >> v;
+    return v.value("commit", "") == commit && v.value("full", !opt.full) == opt.full &&
+           commit.find("uncommitted") == std::string::npos;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 void draw_figures(const json& figures, const fs::path& out_dir) {
@@ -216,11 +234,17 @@ int reproduce(const ReproduceOptions& options) {
   }
   if (opt.scene_ids.empty()) chosen = all;
   fs::create_directories(opt.out_dir);
+  const std::string commit = source_commit();
   json figures = json::array();
+  std::vector<std::string> input_errors;
   int failed = 0;
   for (const auto& s : chosen) {
+    if (opt.resume && already_done(opt, s.info.id, commit)) {
+      if (opt.verbose) std::cerr << "scene " << s.info.id << " ... done before (--resume)\n";
+      continue;
+    }
     if (opt.verbose) std::cerr << "scene " << s.info.id << " ... " << std::flush;
-    const json v = run_one(s, opt, figures);
+    const json v = run_one(s, opt, commit, figures, input_errors);
     failed += v["status"] == "fail";
     if (opt.verbose) std::cerr << v["status"].get<std::string>() << fmt::format(" ({:.2f} s)\n", v["runtime_s"].get<double>());
   }
@@ -234,6 +258,11 @@ int reproduce(const ReproduceOptions& options) {
     if (opt.verbose) std::cerr << "done\n";
   }
   write_report(opt, all);
+  if (!input_errors.empty()) {
+    std::string msg = "bad input data:";
+    for (const auto& e : input_errors) msg += "\n  " + e;
+    throw core::InputError(msg);
+  }
   return failed;
 }
 

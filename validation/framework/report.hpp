@@ -16,9 +16,11 @@ struct ReproduceOptions {
   bool full = false;
   std::filesystem::path benchmark_exe; // if set and present: its JSON output feeds the speed table
   bool verbose = true;                 // one progress line per scene on stderr
+  bool resume = false;                 // skip scenes already written by this commit in this mode
 };
 
-// Returns the number of scenes whose status is "fail".
+// Returns the number of scenes whose status is "fail". Throws core::InputError (after writing the
+// report) if a scene's data file was malformed.
 int reproduce(const ReproduceOptions& options);
 
 // Scene status from its checks: "fail" if any fails, else "no-data" if any lacks data, else "pass".
