@@ -5,11 +5,11 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/validate.hpp"
-#include "rupture/correlations.hpp"
 #include "rupture/gauss_legendre.hpp"
 
 namespace wp::rupture {
@@ -61,16 +61,16 @@ T droplet_height(const T& K, const T& y) {
   return 2.0 * y * sinh(asinh_z / 3.0);
 }
 
-// The neck: the minimum of y on [0, d] (the parabola's vertex when it lies inside).
+// Where the liquid splits: the parabola's vertex clamped to [0, d] (EQUATIONS.md's reading; the
+// thesis does not say). For a concave bridge (a > 0) it is the neck; for a convex one (a < 0) the
+// belly, which keeps the split symmetric for equal spheres and angles.
 template <typename T>
-T neck_position(const T& a, const T& b, const T& c, const T& d) {
-  if (a > T(0.0)) {
-    const T xv = -b / (2.0 * a);
-    if (xv < T(0.0)) return T(0.0);
-    if (xv > d) return d;
-    return xv;
-  }
-  return ((a * d + b) * d + c) < c ? d : T(0.0);
+T neck_position(const T& a, const T& b, const T& d) {
+  if (a == T(0.0)) return 0.5 * d;
+  const T xv = -b / (2.0 * a);
+  if (xv < T(0.0)) return T(0.0);
+  if (xv > d) return d;
+  return xv;
 }
 
 template <typename T>
@@ -99,7 +99,7 @@ Evaluation<T> evaluate(const BridgeParams& p, const std::array<T, 7>& u) {
   const T volume = pi * square_integral(a, b, c, d) - cap_i - cap_j;
   e.res[5] = (volume - p.volume) / p.volume;
   // Liquid on each side of the neck (our reading: the thesis does not say where it splits).
-  const T xn = neck_position(a, b, c, d);
+  const T xn = neck_position(a, b, d);
   e.liquid_i = pi * square_integral(a, b, c, xn) - cap_i;
   const T liquid_j = volume - e.liquid_i;
   // (4-13), (4-14): droplet areas 2 pi u T = pi (T^2 + y^2); (4-12) divided by pi.
@@ -161,17 +161,24 @@ ParabolicUnknowns ParabolicBridge::start_values(double S) const {
   return {(slope_j - b) / (2.0 * d), b, y, d, hi, hj, S};
 }
 
-// Starts at S0 and, if that fails or lands on an unphysical root, at smaller separations (the
+// Starts at the given S0 (else 0.75 x Willett) and, if that fails or lands on an unphysical
+// root, at fractions of 0.75 x Willett (the
 // basin of the physical root lies below it: from far above, Newton finds a parabola crossing
 // the axis).
 ParabolicSolution ParabolicBridge::solve(const ParabolicOptions& opt) const {
-  const double S0 = opt.start_rupture_distance.value_or(
-      0.75 * correlation_rupture_distance(Correlation::willett, p_));
-  core::require_positive("start_rupture_distance", S0);
+  // Willett's correlation with the harmonic-mean radius (not validated: a start may be far off).
+  const double r_eff = 2.0 * p_.radius_i * p_.radius_j / (p_.radius_i + p_.radius_j);
+  const double v13 = std::cbrt(p_.volume) / r_eff;
+  const double willett = r_eff * (1.0 + 0.25 * (p_.contact_angle_i + p_.contact_angle_j)) * (v13 + 0.1 * v13 * v13);
+  const double S0 = 0.75 * willett;
+  if (opt.start_rupture_distance) core::require_positive("start_rupture_distance", *opt.start_rupture_distance);
+  std::vector<double> starts;
+  if (opt.start_rupture_distance) starts.push_back(*opt.start_rupture_distance);
+  for (double scale : {1.0, 0.7, 0.5, 0.35, 0.25, 0.15}) starts.push_back(S0 * scale);
   std::string first_error;
-  for (double scale : {1.0, 0.7, 0.5, 0.35, 0.25, 0.15}) {
+  for (double start : starts) {
     try {
-      return solve_from(S0 * scale, opt);
+      return solve_from(start, opt);
     } catch (const core::SolverError& e) {
       if (first_error.empty()) first_error = e.what();
     }
@@ -217,7 +224,7 @@ ParabolicSolution ParabolicBridge::solve_from(double S0, const ParabolicOptions&
   const auto u = ParabolicUnknowns::from_array(x);
   const auto e = evaluate<double>(p_, x);
   const double y_neck = [&] {
-    const double xn = neck_position(u.a, u.b, u.c, u.d);
+    const double xn = neck_position(u.a, u.b, u.d);
     return (u.a * xn + u.b) * xn + u.c;
   }();
   std::string why;
@@ -225,8 +232,8 @@ ParabolicSolution ParabolicBridge::solve_from(double S0, const ParabolicOptions&
     why = "the filling angle exceeds 90 deg (the bridge would wrap the sphere beyond its equator)";
   else if (!(u.rupture_distance > 0.0))
     why = "the rupture distance is not positive";
-  else if (!(y_neck > 0.0))
-    why = "the parabola crosses the axis (no neck)";
+  else if (!(y_neck > 0.0) || !(std::min(u.c, (u.a * u.d + u.b) * u.d + u.c) > 0.0))
+    why = "the parabola crosses the axis";
   else if (!(e.liquid_i >= 0.0 && e.liquid_i <= p_.volume))
     why = "the liquid split at the neck is outside [0, V]";
   if (!why.empty())

@@ -28,7 +28,7 @@ struct ParabolicSolution {
 
 struct ParabolicOptions {
   // Start value for S_c (default: 0.75 x Willett's correlation); the rest of the start follows
-  // from it. If Newton fails from there, smaller starts are tried before giving up.
+  // from it. If Newton fails from there, fractions of the default are tried before giving up.
   std::optional<double> start_rupture_distance;
   double tolerance = 1e-12;  // on the max-norm of the scaled residuals
   int max_iterations = 100;
