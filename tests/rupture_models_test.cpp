@@ -170,6 +170,16 @@ TEST(RuptureYoungLaplace, ForceAtContactMatchesChapter2) {
   for (std::size_t k = 1; k < r.branch.size(); ++k) EXPECT_LT(r.branch[k].force, r.branch[k - 1].force + 1e-9);
 }
 
+TEST(RuptureYoungLaplace, RuptureIsTheLargestStableSeparation) {
+  // V = 0.01, theta = 30 deg: the fold and a symmetry-breaking zero of the stability
+  // determinant fall within one continuation step (det touches zero without changing sign).
+  for (const auto& p : {symmetric_bridge(0.01, deg_to_rad(30)), unequal(0.1, 30, 40), symmetric_bridge(0.2, deg_to_rad(20))}) {
+    const auto r = YoungLaplaceBridge(p).rupture();
+    for (const auto& s : r.branch) EXPECT_LE(s.separation, r.rupture_distance + 1e-9);
+    EXPECT_NEAR(r.rupture_distance / lian_rupture_distance(p.volume, 0.5 * (p.contact_angle_i + p.contact_angle_j)), 1.0, 0.2);
+  }
+}
+
 TEST(RuptureYoungLaplace, HardCases) {
   for (const auto& p : {symmetric_bridge(1e-4, 0.0), symmetric_bridge(0.5, 0.0), symmetric_bridge(0.5, deg_to_rad(30)),
                         symmetric_bridge(0.1, deg_to_rad(80)), unequal(0.03, 5, 60), unequal(0.1, 30, 30, 2.0)}) {

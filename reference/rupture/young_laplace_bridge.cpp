@@ -281,6 +281,33 @@ Vec5 tangent(const Mat45& J, const Vec5& orient) {
 
 double stability_det(const Mat45& J) { return J.leftCols<4>().determinant(); }
 
+// Regula falsi (Illinois) for the zero of monitor(point at h) on [ha, hb] along the step
+// base + h dir (each point corrected onto the branch in the hyperplane normal to dir).
+template <typename Monitor>
+Corrected illinois(Shooter& sh, const Vec5& base, const Vec5& dir, double ha, double fa, double hb, double fb,
+                   double ftol, const Monitor& monitor, Corrected best) {
+  const double width = std::abs(hb - ha);
+  int side = 0;
+  for (int it = 0; it < 60 && std::abs(hb - ha) > 1e-12 * width; ++it) {
+    const double hm = (ha * fb - hb * fa) / (fb - fa);
+    const auto c = correct(sh, base + hm * dir, dir, ftol);
+    if (!c) break;
+    const double fm = monitor(*c);
+    best = *c;
+    if (fm == 0.0) break;
+    if (fm * fb < 0.0) {
+      ha = hb, fa = fb;
+      side = 0;
+    } else if (side == 1) {
+      fa *= 0.5;
+    } else {
+      side = 1;
+    }
+    hb = hm, fb = fm;
+  }
+  return best;
+}
+
 BridgeState state_of(const Shooter& sh, const Vec5& x) {
   const auto& p = sh.params();
   const auto& sc = sh.scales();
@@ -318,31 +345,33 @@ YoungLaplaceRupture YoungLaplaceBridge::rupture(const YoungLaplaceOptions& opt) 
                                 core::format_value(sh.scales().S(cur.x)) + " for " + describe(p_));
     }
     const double det_next = stability_det(next->shot.J);
-    if (det_next * det <= 0.0) {
-      // Loss of stability between cur and next: regula falsi (Illinois) on det along the step.
+    const Vec5 t_next = tangent(next->shot.J, t);
+    const bool det_changed = det_next * det <= 0.0;
+    const bool fold_inside = t_next(4) * t(4) <= 0.0;
+    if (det_changed || fold_inside) {
+      // Stability is lost inside this step: at the first zero of det along it. If S turned back
+      // (a fold) while det kept its sign, det has two zeros close together (a fold next to a
+      // symmetry-breaking bifurcation): scan the step for the first; failing that, locate the
+      // fold itself, where the tangent's S component vanishes.
       const Vec5 base = cur.x, dir = t;
-      double ha = 0.0, hb = h, fa = det, fb = det_next;
-      Corrected best = *next;
-      int side = 0;
-      for (int it = 0; it < 60 && std::abs(hb - ha) > 1e-12 * h; ++it) {
-        const double hm = (ha * fb - hb * fa) / (fb - fa);
-        auto c = correct(sh, base + hm * dir, dir, ftol);
+      double ha = 0.0, fa = det, hb = h, fb = det_next;
+      bool bracketed = det_changed;
+      for (int k = 1, n = 16; k <= n && !bracketed; ++k) {
+        const double hk = h * k / n;
+        const auto c = correct(sh, base + hk * dir, dir, ftol);
         if (!c) break;
-        const double fm = stability_det(c->shot.J);
-        best = *c;
-        if (fm * fb < 0.0) {
-          ha = hb, fa = fb;
-          hb = hm, fb = fm;
-          side = 0;
+        const double fk = stability_det(c->shot.J);
+        if (fk * fa <= 0.0) {
+          hb = hk, fb = fk, bracketed = true;
         } else {
-          hb = hm, fb = fm;
-          if (side == 1) fa *= 0.5;
-          side = 1;
+          ha = hk, fa = fk;
         }
-        if (fm == 0.0) break;
       }
-      const Vec5 t_after = tangent(next->shot.J, t);
-      out.kind = (t(4) > 0.0) != (t_after(4) > 0.0) ? "fold" : "bifurcation";
+      const auto det_of = [](const Corrected& c) { return stability_det(c.shot.J); };
+      const auto ts_of = [&dir](const Corrected& c) { return tangent(c.shot.J, dir)(4); };
+      const Corrected best = bracketed ? illinois(sh, base, dir, ha, fa, hb, fb, ftol, det_of, *next)
+                                       : illinois(sh, base, dir, 0.0, t(4), h, t_next(4), ftol, ts_of, *next);
+      out.kind = !bracketed || std::abs(ts_of(best)) < 1e-3 ? "fold" : "bifurcation";
       out.at_rupture = state_of(sh, best.x);
       out.rupture_distance = out.at_rupture.separation;
       out.branch.push_back(out.at_rupture);
@@ -382,7 +411,6 @@ YoungLaplaceRupture YoungLaplaceBridge::rupture(const YoungLaplaceOptions& opt) 
       out.shots = sh.shots();
       return out;
     }
-    const Vec5 t_next = tangent(next->shot.J, t);
     cur = *next;
     t = t_next;
     det = det_next;
