@@ -170,6 +170,14 @@ TEST(RuptureYoungLaplace, ForceAtContactMatchesChapter2) {
   for (std::size_t k = 1; k < r.branch.size(); ++k) EXPECT_LT(r.branch[k].force, r.branch[k - 1].force + 1e-9);
 }
 
+TEST(RuptureYoungLaplace, ForceIsTheSameAtContactLineAndNeck) {
+  // Without gravity 2 pi r cos(psi) - pi r^2 P is a first integral of the meridian equation:
+  // the force at sphere i's contact line equals the one at the neck (psi = 0).
+  const auto r = YoungLaplaceBridge(unequal(0.05, 20, 45)).rupture();
+  const double neck = 2 * pi * r.neck_radius - pi * r.neck_radius * r.neck_radius * r.at_rupture.pressure;
+  EXPECT_NEAR(r.at_rupture.force, neck, 1e-6);  // ODE tolerance 1e-9 accumulated over the meridian
+}
+
 TEST(RuptureYoungLaplace, RuptureIsTheLargestStableSeparation) {
   // V = 0.01, theta = 30 deg: the fold and a symmetry-breaking zero of the stability
   // determinant fall within one continuation step (det touches zero without changing sign).
