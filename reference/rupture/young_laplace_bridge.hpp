@@ -9,7 +9,9 @@
 // equilibria is followed in S by pseudo-arclength continuation until its stability is lost,
 // where the shooting Jacobian at fixed S, V is singular: at the fold of the branch (the
 // quasi-static rupture distance) or, for a symmetric bridge, at a symmetry-breaking
-// bifurcation if that comes first. The liquid is split at the neck there.
+// bifurcation if that comes first. The liquid is split at the neck there (the smallest
+// interior minimum of r). Start: a toroidal bridge at S = 0.02 V^(1/3) for the averaged
+// symmetric problem, carried by homotopy to the requested radii, angles and Bond number.
 #include <string>
 #include <vector>
 
@@ -37,7 +39,11 @@ struct YoungLaplaceRupture {
   double rupture_distance;   // S* = S / R at loss of stability
   double transfer_fraction;  // liquid on sphere i's side of the neck / V
   double neck_z, neck_radius;
-  std::string kind;          // "fold" or "bifurcation"
+  // "fold": S is stationary there (the tangent's S component is below 1e-3); "bifurcation": the
+  // stability determinant vanishes while S still grows (a symmetry-breaking mode). For
+  // mirror-symmetric bridges the two lie within about 1e-8 in S of each other, so either label
+  // may be reported for them; S* is the same to that accuracy.
+  std::string kind;
   std::vector<BridgeState> branch;  // the equilibria passed on the way (force vs separation)
   int shots;                 // ODE integrations spent
 };

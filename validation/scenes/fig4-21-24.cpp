@@ -1,6 +1,7 @@
 // Figs. 4-21 and 4-24: quasi-static S* and transfer fraction vs theta_j (5..60 deg), theta_i = 30,
 // V = 0.01 and 0.03 (Table 4-4 cases 1-2): exact model and parabolic model.
 #include <algorithm>
+#include <cmath>
 
 #include "framework/scene.hpp"
 #include "rupture/parabolic_bridge.hpp"
@@ -55,6 +56,12 @@ void run(SceneContext& ctx) {
                        "to {:.0f} % (at theta_j = {:.0f} deg), TF_j by up to {:.3f} (at {:.0f} deg). ",
                        V, te.front(), te.back(), 100 * dS, atS, dT, atT);
   }
+  // Near equal angles (V = 0.03): local exponent of |TF - 0.5| against theta_j - theta_i.
+  const auto tf_at = [](double t) { return YoungLaplaceBridge(angles(0.03, 30, t)).rupture().transfer_fraction - 0.5; };
+  const double e1 = tf_at(30.1), e5 = tf_at(30.5);
+  got += fmt::format("Near equal angles (V = 0.03) TF_i - 0.5 = {:.4f} at theta_j = 30.1 deg and {:.4f} at 30.5 deg: local "
+                     "exponent {:.2f} in (theta_j - theta_i), a square-root-like sensitivity of the quasi-static split to the "
+                     "angle difference. ", e1, e5, std::log(e5 / e1) / std::log(5.0));
   ctx.figure(fs);
   ctx.figure(ft);
   ctx.check_true("exact model solved at every point", "all points", join(failures), failures.empty(),

@@ -31,7 +31,10 @@ void run(SceneContext& ctx) {
   ctx.thesis_states("Simplified-model rupture distances 0.65, 0.76 and 0.78 for (V, theta) = (0.1, 30), (0.2, 20), (0.3, 10 deg).");
   ctx.we_got(got + "Reading used (EQUATIONS.md): 4-4..4-9 as printed, the closure 4-12 with droplet areas 2 pi u T = "
              "pi (T^2 + y^2) from 4-13/4-14, the liquid split at the parabola's vertex. The root is unique over a wide range "
-             "of starts (test RuptureParabolic.StartValuesFarFromTheRoot), so the differences are not a second root; "
+             "of starts (test RuptureParabolic.StartValuesFarFromTheRoot), so the differences are not a second root, and a "
+             "separate Python/scipy implementation of the same reading (written while developing this scene) gave the same "
+             "three values to 4 decimals; readings without the cap volumes in 4-9 or in 4-14 give 0.77/1.01/1.25 and "
+             "0.50/0.50/0.41, far off. "
              "case 3 matches, cases 1 and 2 come out 1-2 % low. The thesis does not give its Matlab tolerances or the "
              "exact closure it coded; we did not tune the model.");
 }
