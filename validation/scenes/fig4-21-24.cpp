@@ -52,6 +52,9 @@ void run(SceneContext& ctx) {
       if (std::abs(sp[k] / se[k] - 1) > dS) dS = std::abs(sp[k] / se[k] - 1), atS = tj[k];
       if (std::abs(tp[k] - te[k]) > dT) dT = std::abs(tp[k] - te[k]), atT = tj[k];
     }
+    const auto pmax = static_cast<std::size_t>(std::max_element(sp.begin(), sp.end()) - sp.begin());
+    got += fmt::format("V = {}: the parabolic S* peaks at theta_j = {:.0f} deg, not at equal angles (the exact S* has a cusp "
+                       "maximum there). ", V, tj[pmax]);
     got += fmt::format("V = {}: exact TF_j from {:.3f} (theta_j = 5) to {:.3f} (60 deg); parabolic vs exact: S* differs by up "
                        "to {:.0f} % (at theta_j = {:.0f} deg), TF_j by up to {:.3f} (at {:.0f} deg). ",
                        V, te.front(), te.back(), 100 * dS, atS, dT, atT);
