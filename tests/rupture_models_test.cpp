@@ -151,8 +151,9 @@ TEST(RuptureYoungLaplace, CylinderBetweenNearlyFlatSpheres) {
 }
 
 TEST(RuptureYoungLaplace, SmallVolumeFollowsLianScaling) {
-  // Lian et al. fitted (1 + theta / 2) V^(1/3) to small-volume numerical bridges; 3 % covers the
-  // fit's own spread at theta = 30 deg (their Fig.); at theta = 0 it is within 1 %.
+  // As V -> 0, S* -> (1 + theta / 2) V^(1/3) (Lian et al.). Tolerances: at theta = 0, 1 % is twice
+  // Willett's next-order term 0.1 V^(1/3) at V = 1e-4; at 30 deg, 3 % is the spread of the three
+  // published correlations (Lian, Mikami, Willett) there.
   for (double deg : {0.0, 30.0}) {
     const double th = deg_to_rad(deg);
     const auto r = YoungLaplaceBridge(symmetric_bridge(1e-4, th)).rupture();
@@ -184,6 +185,7 @@ TEST(RuptureYoungLaplace, RuptureIsTheLargestStableSeparation) {
   for (const auto& p : {symmetric_bridge(0.01, deg_to_rad(30)), unequal(0.1, 30, 40), symmetric_bridge(0.2, deg_to_rad(20))}) {
     const auto r = YoungLaplaceBridge(p).rupture();
     for (const auto& s : r.branch) EXPECT_LE(s.separation, r.rupture_distance + 1e-9);
+    // Sanity (the physical branch, not a spurious one): Lian is within 20 % of exact bridges here.
     EXPECT_NEAR(r.rupture_distance / lian_rupture_distance(p.volume, 0.5 * (p.contact_angle_i + p.contact_angle_j)), 1.0, 0.2);
   }
 }

@@ -36,7 +36,7 @@ double correlation_rupture_distance(Correlation c, const BridgeParams& p) {
   const double r_eff = 2.0 * p.radius_i * p.radius_j / (p.radius_i + p.radius_j);
   const double theta = 0.5 * (p.contact_angle_i + p.contact_angle_j);
   const double v = p.volume / (r_eff * r_eff * r_eff);
-  if (v > 1.0) core::require_range("volume / R*^3", v, 0.0, 1.0, true, false);
+  core::require_range("volume / R*^3", v, 0.0, 1.0, true, false);
   switch (c) {
     case Correlation::lian: return r_eff * lian_rupture_distance(v, theta);
     case Correlation::mikami: return r_eff * mikami_rupture_distance(v, theta);
