@@ -30,8 +30,24 @@ void run(SceneContext& ctx) {
                        "parabolic {:.4f}; ",
                        k + 1, r.rupture_distance, "quasi-static", r.kind, lo[k], hi[k], pct(r.rupture_distance, 0.5 * (lo[k] + hi[k])), s);
   }
+  // Tables 4-5 and 4-6 (medium grid, Ca = 1e-3, the edge of the thesis's quasi-static zone):
+  // cases 5 and 6, V = 0.1, theta 30/40 and 30/50, TF of the right particle (larger angle).
+  const struct {
+    double tj, s, tf;
+  } ns[2] = {{40.0, 0.596, 0.160}, {50.0, 0.560, 0.049}};
+  for (const auto& c : ns) {
+    const auto r = YoungLaplaceBridge(angles(0.1, 30, c.tj)).rupture();
+    ctx.check_close(fmt::format("theta 30/{:.0f}: NS S* at Ca = 1e-3 vs exact quasi-static", c.tj), r.rupture_distance, c.s,
+                    wp::core::Tolerance{0.0, 0.05}, "the thesis: within 5 % of the quasi-static value up to Ca = 1e-3 (4.6.2)");
+    const double qs_tf = 1.0 - r.transfer_fraction;
+    got += fmt::format("theta 30/{:.0f} (Tables 4-5/4-6, Ca = 1e-3): NS S* {} and TF_j {} against exact quasi-static {:.3f} "
+                       "and {:.3f} (the NS split is {} the quasi-static one, whereas dynamics should even it out towards 0.5); ",
+                       c.tj, c.s, c.tf, r.rupture_distance, qs_tf, c.tf < qs_tf ? "more uneven than" : "closer to 0.5 than");
+  }
   ctx.write_csv("quasi-static-asymptotes.csv", {{"case (-)", idx}, {"exact (-)", ex}, {"parabolic (-)", par},
                                                 {"NS lowest (-)", nlo}, {"NS highest (-)", nhi}});
+  ctx.thesis_states("Tables 4-5/4-6 (Ca = 1e-3, medium grid): case 5 (30/40 deg) S* = 0.596, TF = 0.160; case 6 (30/50) "
+                    "S* = 0.560, TF = 0.049 (right particle).");
   ctx.thesis_states("Navier-Stokes rupture distances approach 0.64/0.83/0.90 (We <= 1e-4), 0.62/0.80/0.87 (Ca <= 1e-4) and "
                     "0.64/0.83/0.90 (Bo <= 0.1) for cases 1-3, 'fairly close' to the simplified model's 0.65/0.76/0.78.");
   ctx.we_got(got + "Where the checks fail, the NS values lie above the exact quasi-static rupture distance by the "
