@@ -41,7 +41,7 @@ void run(SceneContext& ctx) {
                     wp::core::Tolerance{0.0, 0.05}, "the thesis: within 5 % of the quasi-static value up to Ca = 1e-3 (4.6.2)");
     const double qs_tf = 1.0 - r.transfer_fraction;
     got += fmt::format("theta 30/{:.0f} (Tables 4-5/4-6, Ca = 1e-3): NS S* {} and TF_j {} against exact quasi-static {:.3f} "
-                       "and {:.3f} (the NS split is {} the quasi-static one, whereas dynamics should even it out towards 0.5); ",
+                       "and {:.3f} (the NS split is {} the quasi-static one, whereas the thesis finds that higher Ca evens the split towards 0.5); ",
                        c.tj, c.s, c.tf, r.rupture_distance, qs_tf, c.tf < qs_tf ? "more uneven than" : "closer to 0.5 than");
   }
   ctx.write_csv("quasi-static-asymptotes.csv", {{"case (-)", idx}, {"exact (-)", ex}, {"parabolic (-)", par},
