@@ -99,6 +99,6 @@ struct SceneRegistrar {
 
 #define WP_SCENE_CAT2(a, b) a##b
 #define WP_SCENE_CAT(a, b) WP_SCENE_CAT2(a, b)
-// WP_REGISTER_SCENE({"fig2-3", "title", "Fig. 2-3, section 2.3.1"}, run_fn);
-#define WP_REGISTER_SCENE(info, fn) \
-  static const ::wp::validation::SceneRegistrar WP_SCENE_CAT(wp_scene_registrar_, __LINE__)(info, fn)
+// WP_REGISTER_SCENE({"fig2-3", "title", "Fig. 2-3, section 2.3.1"}, run_fn);  (variadic: the braces hold commas)
+#define WP_REGISTER_SCENE(...) \
+  static const ::wp::validation::SceneRegistrar WP_SCENE_CAT(wp_scene_registrar_, __LINE__)(__VA_ARGS__)
