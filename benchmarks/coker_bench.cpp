@@ -40,7 +40,7 @@ void BM_CokerCurveGrid(benchmark::State& state) {
     s = model().grid_summary(0.01);
     benchmark::DoNotOptimize(&s);
   }
-  state.SetLabel("Ch3 u*(t) curve, thesis grid step 0.01 (101 points): peak error");
+  state.SetLabel("Ch3 u*(t) curve, thesis grid step 0.01 (101 points): peak error (vs a 2e-7-step scan)");
   state.counters["rel_error"] = std::abs(s.peak_velocity / reference_peak() - 1.0);
 }
 BENCHMARK(BM_CokerCurveGrid);
@@ -51,7 +51,7 @@ void BM_CokerCurveExact(benchmark::State& state) {
     s = model().exact_summary();
     benchmark::DoNotOptimize(&s);
   }
-  state.SetLabel("Ch3 u*(t) curve, exact: 64-interval scan + Brent peak + Brent end: peak error");
+  state.SetLabel("Ch3 u*(t) curve, exact: 64-interval scan + Brent peak + Brent end: peak error (vs a 2e-7-step scan)");
   state.counters["rel_error"] = std::abs(s.peak_velocity / reference_peak() - 1.0);
   state.counters["end_rel_error"] = std::abs(s.last_sticky_time / reference_end() - 1.0);
 }

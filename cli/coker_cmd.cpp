@@ -1,9 +1,9 @@
 // wetparticles coker: do bitumen-coated coke particles stick, and how big can agglomerates get?
 // (thesis Chapter 3, with the fitted Arrhenius laws between 400 and 530 C)
+#include <fmt/format.h>
+
 #include <memory>
 #include <optional>
-
-#include <fmt/format.h>
 
 #include "coker/agglomerate.hpp"
 #include "coker/critical_velocity.hpp"
@@ -49,8 +49,9 @@ std::string arrhenius_note() {
   using namespace wp::coker;
   std::string note = "fitted viscosity growth rate vs 3-4 at 400/503/530 C:";
   for (const double tc : thesis::reaction_temperatures_c)
-    note += fmt::format(" {:+.1f} %", 100 * (thesis_temperature_model().arrhenius(tc).viscosity.slope /
-                                              thesis::viscosity_3_4(tc).slope - 1.0));
+    note += fmt::format(
+        " {:+.1f} %",
+        100 * (thesis_temperature_model().arrhenius(tc).viscosity.slope / thesis::viscosity_3_4(tc).slope - 1.0));
   return note + " (3-4 is not Arrhenius in real time; see scene coker-fits)";
 }
 
@@ -106,15 +107,17 @@ void run(const CokerOptions& o) {
 }
 
 void add_coker(CLI::App& app) {
-  auto* sub = app.add_subcommand("coker", "Bitumen-coated coke in a fluid coker (thesis Chapter 3): critical "
-                                           "velocity over reaction time, collision outcome, agglomerate size");
+  auto* sub = app.add_subcommand("coker",
+                                 "Bitumen-coated coke in a fluid coker (thesis Chapter 3): critical "
+                                 "velocity over reaction time, collision outcome, agglomerate size");
   auto o = std::make_shared<CokerOptions>();
   sub->add_option("--temperature-c", o->temperature_c, "Reaction temperature, C (400..530)")->required();
   sub->add_option("--film-um", o->film_um, "Initial bitumen film h0, um (thesis: 15..30)")->required();
   sub->add_option("--time", o->time, "Normalized reaction time t = time / dry-out time (>= 0)");
   sub->add_option("--collision-velocity", o->collision_velocity, "Inter-particle collision velocity u_c, m/s");
-  sub->add_option("--roughness-um", o->roughness_um,
-                  "Roughness h_a, um (default 3.3.2 rule 6.5 + h(1)/2; the thesis printed 7.2, 7.5, 8.3 for 15, 20, 30)");
+  sub->add_option(
+      "--roughness-um", o->roughness_um,
+      "Roughness h_a, um (default 3.3.2 rule 6.5 + h(1)/2; the thesis printed 7.2, 7.5, 8.3 for 15, 20, 30)");
   sub->add_option("--porosity", o->porosity, "Agglomerate porosity (3.4.2: 0.5)")->capture_default_str();
   sub->add_flag("--extrapolate", o->extrapolate, "Allow temperatures outside 400..530 C (Arrhenius extrapolation)");
   sub->add_flag("--json", o->json, "Print JSON");

@@ -49,8 +49,9 @@ TEST(CokerCli, ThinFilmIsDryNotNaN) {
 TEST(CokerCli, TemperatureOutsideRange) {
   const auto r = run_cli("coker --temperature-c 600 --film-um 30");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.out, "error: --temperature-c = 600 is outside the allowed range [400, 530] (the thesis's data; pass "
-                   "--extrapolate to go beyond)\n");
+  EXPECT_EQ(r.out,
+            "error: --temperature-c = 600 is outside the allowed range [400, 530] (the thesis's data; pass "
+            "--extrapolate to go beyond)\n");
   const auto j = json_of("--temperature-c 600 --film-um 30 --extrapolate");
   EXPECT_EQ(j["model"], "extrapolated Arrhenius");
 }

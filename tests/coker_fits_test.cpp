@@ -1,9 +1,8 @@
 // Ceres fits of Chapter 3: exact recovery, covariance against linear-regression algebra, round trips.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 
 #include "coker/arrhenius.hpp"
 #include "coker/gaussian_noise.hpp"
@@ -31,7 +30,8 @@ TEST(CokerArrhenius, CovarianceEqualsLinearRegressionAlgebra) {
   const double sigma = 0.05;
   const ArrheniusFit f = fit_arrhenius(T, y, sigma);
   Eigen::MatrixXd X(5, 2);
-  for (int i = 0; i < 5; ++i) X(i, 0) = 1.0, X(i, 1) = -(1.0 / T[static_cast<std::size_t>(i)] - 1.0 / f.law.reference_temperature);
+  for (int i = 0; i < 5; ++i)
+    X(i, 0) = 1.0, X(i, 1) = -(1.0 / T[static_cast<std::size_t>(i)] - 1.0 / f.law.reference_temperature);
   const Eigen::Matrix2d cov = sigma * sigma * (X.transpose() * X).inverse();
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) EXPECT_NEAR(f.report.covariance(i, j), cov(i, j), 1e-8 * std::abs(cov(i, i))) << i << j;
@@ -76,8 +76,9 @@ TEST(CokerThicknessFit, RoundTripWithinStandardErrors) {
   const ThicknessConstraints c = thesis::thickness_constraints();
   const ThicknessCoefficients truth = thesis::thickness_3_5();
   std::vector<double> v = constraint_values(truth, c);
-  const std::vector<double> sigma{c.yields[0].sigma, c.yields[1].sigma, c.yields[2].sigma, c.roughness[0].sigma, c.roughness[1].sigma,
-                                  c.roughness[2].sigma, c.cutoffs[0].sigma, c.cutoffs[1].sigma, c.cutoffs[2].sigma};
+  const std::vector<double> sigma{c.yields[0].sigma,    c.yields[1].sigma,    c.yields[2].sigma,
+                                  c.roughness[0].sigma, c.roughness[1].sigma, c.roughness[2].sigma,
+                                  c.cutoffs[0].sigma,   c.cutoffs[1].sigma,   c.cutoffs[2].sigma};
   GaussianNoise noise(2010);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] += sigma[i] * noise.next();
   const ThicknessFit f = fit_thickness(with_values(c, v), truth);

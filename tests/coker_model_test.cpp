@@ -104,7 +104,8 @@ TEST(CokerThickness, LinearTermInsideBreaksStatedYields) {
 TEST(CokerThickness, BadCoefficientsNameTheParameter) {
   ThicknessCoefficients c;
   c.exponent = 0.0;
-  EXPECT_EQ(message_of([&] { ThicknessCorrelation{c}; }), "thickness exponent p = 0 is outside the allowed range (0, 1]");
+  EXPECT_EQ(message_of([&] { ThicknessCorrelation{c}; }),
+            "thickness exponent p = 0 is outside the allowed range (0, 1]");
   c = {};
   c.time_exponent = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(message_of([&] { ThicknessCorrelation{c}; }),
@@ -244,7 +245,8 @@ TEST(CokerAgglomerate, Section342Numbers) {
   EXPECT_FALSE(none.grows);
   EXPECT_EQ(none.particles, 1.0);
   EXPECT_EQ(none.radius, 75e-6);
-  EXPECT_EQ(message_of([] { max_agglomerate(75e-6, 2.5, 0.5, 1.0); }), "porosity = 1 is outside the allowed range [0, 1)");
+  EXPECT_EQ(message_of([] { max_agglomerate(75e-6, 2.5, 0.5, 1.0); }),
+            "porosity = 1 is outside the allowed range [0, 1)");
 }
 
 TEST(CokerRegions, Table31) {
@@ -266,6 +268,6 @@ TEST(CokerNoise, DeterministicAndStandardNormal) {
     ASSERT_EQ(x, b.next());
     sum += x, sum2 += x * x;
   }
-  EXPECT_NEAR(sum / n, 0.0, 4.0 / std::sqrt(n));                // 4 sigma of the mean
-  EXPECT_NEAR(sum2 / n, 1.0, 4.0 * std::sqrt(2.0 / n));         // 4 sigma of the variance
+  EXPECT_NEAR(sum / n, 0.0, 4.0 / std::sqrt(n));         // 4 sigma of the mean
+  EXPECT_NEAR(sum2 / n, 1.0, 4.0 * std::sqrt(2.0 / n));  // 4 sigma of the variance
 }

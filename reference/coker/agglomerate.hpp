@@ -4,8 +4,8 @@
 namespace wp::coker {
 
 struct Agglomerate {
-  bool grows = false;   // u*_p > u_c: collisions coalesce; otherwise the primary particle stays alone
-  double radius = 0.0;  // R_agg, m (the primary radius when it does not grow)
+  bool grows = false;      // u*_p > u_c: collisions coalesce; otherwise the primary particle stays alone
+  double radius = 0.0;     // R_agg, m (the primary radius when it does not grow)
   double particles = 1.0;  // N = (1 - porosity) (R_agg / R)^3; 1 when it does not grow
 };
 

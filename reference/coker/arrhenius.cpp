@@ -12,7 +12,8 @@ namespace wp::coker {
 double celsius_to_kelvin(double temperature_c) { return temperature_c + 273.15; }
 
 double ArrheniusLaw::operator()(double temperature_k) const {
-  return std::exp(log_value_at_reference - activation_temperature * (1.0 / temperature_k - 1.0 / reference_temperature));
+  return std::exp(log_value_at_reference -
+                  activation_temperature * (1.0 / temperature_k - 1.0 / reference_temperature));
 }
 
 double ArrheniusLaw::prefactor() const {
@@ -30,7 +31,8 @@ struct LogResidual {
 };
 }  // namespace
 
-ArrheniusFit fit_arrhenius(const std::vector<double>& temperature_k, const std::vector<double>& values, double log_sigma) {
+ArrheniusFit fit_arrhenius(const std::vector<double>& temperature_k, const std::vector<double>& values,
+                           double log_sigma) {
   if (temperature_k.size() != values.size())
     throw core::InputError("fit_arrhenius: " + std::to_string(temperature_k.size()) + " temperatures but " +
                            std::to_string(values.size()) + " values");
@@ -38,7 +40,8 @@ ArrheniusFit fit_arrhenius(const std::vector<double>& temperature_k, const std::
   const std::size_t n = values.size();
   const bool rescale = log_sigma == 0.0;
   if (n < (rescale ? 3u : 2u))
-    throw core::ParameterError("number of points", std::to_string(n), rescale ? "[3, inf) when sigma is unknown" : "[2, inf)");
+    throw core::ParameterError("number of points", std::to_string(n),
+                               rescale ? "[3, inf) when sigma is unknown" : "[2, inf)");
   double mean_inv = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     core::require_positive("temperature", temperature_k[i]);
@@ -54,7 +57,8 @@ ArrheniusFit fit_arrhenius(const std::vector<double>& temperature_k, const std::
   std::vector<LogResidual> data;
   for (std::size_t i = 0; i < n; ++i) {
     data.push_back({1.0 / temperature_k[i] - mean_inv, std::log(values[i]), w});
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LogResidual, 1, 2>(new LogResidual(data.back())), nullptr, x);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LogResidual, 1, 2>(new LogResidual(data.back())), nullptr,
+                             x);
   }
   ceres::Solver::Options opt;
   opt.linear_solver_type = ceres::DENSE_QR;

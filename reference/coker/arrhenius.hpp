@@ -13,7 +13,7 @@ struct ArrheniusLaw {
   double log_value_at_reference = 0.0;    // ln y(T_ref)
   double activation_temperature = 0.0;    // T_a, K
   double operator()(double temperature_k) const;
-  double prefactor() const;               // A = y(T -> inf)
+  double prefactor() const;  // A = y(T -> inf)
 };
 
 struct ArrheniusFit {

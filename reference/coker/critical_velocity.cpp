@@ -58,7 +58,8 @@ double brent_min(Fn fn, double m, double lo, double hi, double rel_tol) {
   gsl_function F{&call, &fn};
   std::unique_ptr<gsl_min_fminimizer, void (*)(gsl_min_fminimizer*)> s(
       gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent), gsl_min_fminimizer_free);
-  if (gsl_min_fminimizer_set(s.get(), &F, m, lo, hi) != GSL_SUCCESS) throw core::SolverError("coker: peak bracket rejected");
+  if (gsl_min_fminimizer_set(s.get(), &F, m, lo, hi) != GSL_SUCCESS)
+    throw core::SolverError("coker: peak bracket rejected");
   for (int it = 0; it < 200; ++it) {
     gsl_min_fminimizer_iterate(s.get());
     if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(s.get()), gsl_min_fminimizer_x_upper(s.get()), 0.0, rel_tol) ==
@@ -68,7 +69,7 @@ double brent_min(Fn fn, double m, double lo, double hi, double rel_tol) {
   return gsl_min_fminimizer_x_minimum(s.get());
 }
 
-constexpr double time_tol = 1e-12;  // root: absolute, in normalized time
+constexpr double time_tol = 1e-12;     // root: absolute, in normalized time
 constexpr double peak_rel_tol = 1e-7;  // peak time, relative: u* is flat there, its error is ~ (1e-7)^2
 }  // namespace
 
@@ -167,7 +168,8 @@ CurveSummary CokerModel::exact_summary() const {
   }
   double t_peak = end * best / n;
   if (best > 0 && best < n)
-    t_peak = brent_min([&u](double t) { return -u(t); }, t_peak, end * (best - 1) / n, end * (best + 1) / n, peak_rel_tol);
+    t_peak =
+        brent_min([&u](double t) { return -u(t); }, t_peak, end * (best - 1) / n, end * (best + 1) / n, peak_rel_tol);
   s.peak_time = t_peak;
   s.at_peak = at(t_peak);
   s.peak_velocity = s.at_peak.critical_velocity;

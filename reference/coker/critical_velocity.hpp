@@ -11,28 +11,28 @@ namespace wp::coker {
 // The model at one normalized time t. Unless state == wet, the critical Stokes number and
 // velocity are 0 (no bridge: every collision rebounds) and `state` says why.
 struct CriticalPoint {
-  double time = 0.0;             // normalized reaction time t = reaction time / dry-out time
+  double time = 0.0;  // normalized reaction time t = reaction time / dry-out time
   FilmState state = FilmState::wet;
-  double film = 0.0;             // h(t), m (3-5)
-  double viscosity = 0.0;        // mu(t), Pa s (3-4)
-  double bridge_volume = 0.0;    // V_b = 2 pi R h^2, m^3 (3-8)
-  double critical_stokes = 0.0;  // St* (3-1)
-  double critical_velocity = 0.0; // u*, m/s (3-3)
+  double film = 0.0;               // h(t), m (3-5)
+  double viscosity = 0.0;          // mu(t), Pa s (3-4)
+  double bridge_volume = 0.0;      // V_b = 2 pi R h^2, m^3 (3-8)
+  double critical_stokes = 0.0;    // St* (3-1)
+  double critical_velocity = 0.0;  // u*, m/s (3-3)
   bool sticky() const { return state == FilmState::wet; }
 };
 
 // Peak and end of one critical-velocity curve.
 struct CurveSummary {
-  bool sticky = false;             // false: the film never exceeds the roughness (all fields below 0)
-  double peak_time = 0.0;          // t of the largest u*
-  double peak_velocity = 0.0;      // u*_p, m/s
-  double last_sticky_time = 0.0;   // grid: last grid t that is wet; exact: t where h(t) = h_a (or 1)
-  CriticalPoint at_peak;           // the model at peak_time
+  bool sticky = false;            // false: the film never exceeds the roughness (all fields below 0)
+  double peak_time = 0.0;         // t of the largest u*
+  double peak_velocity = 0.0;     // u*_p, m/s
+  double last_sticky_time = 0.0;  // grid: last grid t that is wet; exact: t where h(t) = h_a (or 1)
+  CriticalPoint at_peak;          // the model at peak_time
 };
 
 // Validated on construction (throws core::ParameterError naming parameter, value and range).
 class CokerModel {
-public:
+ public:
   explicit CokerModel(const CokerParams& p);
 
   const CokerParams& params() const { return p_; }
@@ -53,7 +53,7 @@ public:
   // Exact peak (GSL Brent minimizer of -u* after a 64-interval scan of [0, end]) and exact end.
   CurveSummary exact_summary() const;
 
-private:
+ private:
   CokerParams p_;
   ThicknessCorrelation thick_;
   double ha_;

@@ -8,9 +8,12 @@ namespace wp::coker {
 
 std::string to_string(FlowRegion r) {
   switch (r) {
-    case FlowRegion::jet: return "jet";
-    case FlowRegion::intermediate: return "intermediate";
-    case FlowRegion::well_mixed: return "well-mixed";
+    case FlowRegion::jet:
+      return "jet";
+    case FlowRegion::intermediate:
+      return "intermediate";
+    case FlowRegion::well_mixed:
+      return "well-mixed";
   }
   return "unknown";
 }
@@ -20,9 +23,12 @@ std::string to_string(Outcome o) { return o == Outcome::coalesce ? "coalesce" : 
 namespace thesis {
 FlowRegionRow table_3_1(FlowRegion r) {
   switch (r) {
-    case FlowRegion::jet: return {r, 1.5, std::numeric_limits<double>::infinity(), 350.0, 400.0};
-    case FlowRegion::intermediate: return {r, 0.3, 1.5, 400.0, 530.0};
-    case FlowRegion::well_mixed: return {r, 0.2, 0.3, 530.0, 530.0};
+    case FlowRegion::jet:
+      return {r, 1.5, std::numeric_limits<double>::infinity(), 350.0, 400.0};
+    case FlowRegion::intermediate:
+      return {r, 0.3, 1.5, 400.0, 530.0};
+    case FlowRegion::well_mixed:
+      return {r, 0.2, 0.3, 530.0, 530.0};
   }
   return {r, 0.0, 0.0, 0.0, 0.0};
 }

@@ -11,7 +11,7 @@ std::string to_string(FlowRegion r);
 // One row of Table 3-1: characteristic inter-particle collision velocity and temperature.
 struct FlowRegionRow {
   FlowRegion region;
-  double velocity_min, velocity_max;        // m/s (jet: > 1.5, no upper bound: inf)
+  double velocity_min, velocity_max;  // m/s (jet: > 1.5, no upper bound: inf)
   double temperature_min_c, temperature_max_c;
 };
 namespace thesis {

@@ -7,11 +7,11 @@
 namespace wp::coker {
 
 class GaussianNoise {
-public:
+ public:
   explicit GaussianNoise(std::uint64_t seed) : rng_(seed) {}
   double next();  // N(0, 1)
 
-private:
+ private:
   double uniform_open();  // in (0, 1], 53 random bits
   std::mt19937_64 rng_;
   double spare_ = 0.0;

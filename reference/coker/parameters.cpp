@@ -9,11 +9,13 @@ namespace wp::coker::thesis {
 
 namespace {
 constexpr std::array<double, 3> slope_mpas{26542.0, 30131.0, 21012.0};  // 3-4, mPa.s per unit t
-constexpr std::array<double, 3> dry_out_s{240.0, 24.0, 14.4};          // 3.3.2, s
+constexpr std::array<double, 3> dry_out_s{240.0, 24.0, 14.4};           // 3.3.2, s
 
 std::size_t require_reaction_temperature(double temperature_c) {
   const auto i = reaction_temperature_index(temperature_c);
-  if (!i) throw core::ParameterError("temperature_c", core::format_value(temperature_c), "{400, 503, 530} (the thesis's correlations)");
+  if (!i)
+    throw core::ParameterError("temperature_c", core::format_value(temperature_c),
+                               "{400, 503, 530} (the thesis's correlations)");
   return *i;
 }
 }  // namespace

@@ -16,14 +16,14 @@ struct LinearViscosity {
 
 // Plain SI inputs; defaults are Table 3-2 with the 503 C viscosity and a 30 um coating.
 struct CokerParams {
-  double radius = 75e-6;               // R, m
-  double density = 1500.0;             // rho_p, kg/m^3
-  double restitution = 0.9;            // e, dry
-  double film = 30e-6;                 // h0, m (15..30 um in Table 3-2)
-  double initial_roughness = 6.5e-6;   // h_a before reactions, m (3.3.2)
-  std::optional<double> roughness;     // h_a used at all t, m; unset: 3.3.2 rule h_a,0 + h(1)/2
-  LinearViscosity viscosity;           // 3-4 at the reaction temperature
-  ThicknessCoefficients thickness;     // 3-5
+  double radius = 75e-6;              // R, m
+  double density = 1500.0;            // rho_p, kg/m^3
+  double restitution = 0.9;           // e, dry
+  double film = 30e-6;                // h0, m (15..30 um in Table 3-2)
+  double initial_roughness = 6.5e-6;  // h_a before reactions, m (3.3.2)
+  std::optional<double> roughness;    // h_a used at all t, m; unset: 3.3.2 rule h_a,0 + h(1)/2
+  LinearViscosity viscosity;          // 3-4 at the reaction temperature
+  ThicknessCoefficients thickness;    // 3-5
 };
 
 namespace thesis {

@@ -7,9 +7,12 @@ namespace wp::coker {
 
 std::string to_string(ViscositySource s) {
   switch (s) {
-    case ViscositySource::thesis_correlation: return "thesis correlation (3-4)";
-    case ViscositySource::fitted_arrhenius: return "fitted Arrhenius";
-    case ViscositySource::extrapolated_arrhenius: return "extrapolated Arrhenius";
+    case ViscositySource::thesis_correlation:
+      return "thesis correlation (3-4)";
+    case ViscositySource::fitted_arrhenius:
+      return "fitted Arrhenius";
+    case ViscositySource::extrapolated_arrhenius:
+      return "extrapolated Arrhenius";
   }
   return "unknown";
 }

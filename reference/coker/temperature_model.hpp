@@ -13,8 +13,8 @@ std::string to_string(ViscositySource s);
 
 struct ReactionConditions {
   double temperature_c = 0.0;
-  LinearViscosity viscosity;   // mu(t) = mu_0 + s t, with s = (viscosity growth rate) x t_dry
-  double dry_out_time = 0.0;   // t_dry, s (20 um film)
+  LinearViscosity viscosity;  // mu(t) = mu_0 + s t, with s = (viscosity growth rate) x t_dry
+  double dry_out_time = 0.0;  // t_dry, s (20 um film)
   ViscositySource source = ViscositySource::thesis_correlation;
 };
 
@@ -28,7 +28,7 @@ ArrheniusData arrhenius_data();
 }
 
 class TemperatureModel {
-public:
+ public:
   TemperatureModel(ArrheniusLaw dry_out_rate, ArrheniusLaw viscosity_rate);
   const ArrheniusLaw& dry_out_rate() const { return dry_out_; }
   const ArrheniusLaw& viscosity_rate() const { return visc_; }
@@ -38,7 +38,7 @@ public:
   // outside [400, 530] C a ParameterError unless `extrapolate`.
   ReactionConditions at(double temperature_c, bool extrapolate = false) const;
 
-private:
+ private:
   ArrheniusLaw dry_out_, visc_;
 };
 

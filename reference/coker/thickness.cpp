@@ -8,10 +8,14 @@ namespace wp::coker {
 
 std::string to_string(FilmState s) {
   switch (s) {
-    case FilmState::wet: return "wet";
-    case FilmState::thinner_than_roughness: return "dry: film thinner than roughness";
-    case FilmState::bracket_negative: return "dry: bracket of 3-5 negative";
-    case FilmState::dried_out: return "dry: past the dry-out time";
+    case FilmState::wet:
+      return "wet";
+    case FilmState::thinner_than_roughness:
+      return "dry: film thinner than roughness";
+    case FilmState::bracket_negative:
+      return "dry: bracket of 3-5 negative";
+    case FilmState::dried_out:
+      return "dry: past the dry-out time";
   }
   return "unknown";
 }

@@ -29,8 +29,8 @@ struct ThicknessCoefficients {
 };
 
 namespace thesis {
-ThicknessCoefficients thickness_3_5();                 // the reading above (l = 0)
-ThicknessCoefficients thickness_3_5_linear_inside();   // l = 0.04 inside the bracket, for comparison
+ThicknessCoefficients thickness_3_5();                // the reading above (l = 0)
+ThicknessCoefficients thickness_3_5_linear_inside();  // l = 0.04 inside the bracket, for comparison
 }  // namespace thesis
 
 struct Film {
@@ -40,7 +40,7 @@ struct Film {
 
 // Validated 3-5 (throws core::ParameterError naming the coefficient, value and range).
 class ThicknessCorrelation {
-public:
+ public:
   explicit ThicknessCorrelation(const ThicknessCoefficients& k);
   const ThicknessCoefficients& coefficients() const { return k_; }
 
@@ -51,7 +51,7 @@ public:
   // Coke yield h(1)/h0 (3.3.2, condition 2); 0 if the bracket is negative at t = 1.
   double coke_yield(double h0) const;
 
-private:
+ private:
   ThicknessCoefficients k_;
 };
 

@@ -88,7 +88,8 @@ std::vector<double> constraint_values(const ThicknessCoefficients& k, const Thic
 
 ThicknessConstraints with_values(const ThicknessConstraints& c, const std::vector<double>& v) {
   if (v.size() != c.size())
-    throw core::InputError("with_values: " + std::to_string(v.size()) + " values for " + std::to_string(c.size()) + " data");
+    throw core::InputError("with_values: " + std::to_string(v.size()) + " values for " + std::to_string(c.size()) +
+                           " data");
   ThicknessConstraints out = c;
   std::size_t i = 0;
   for (auto& d : out.yields) d.yield = v[i++];
@@ -101,12 +102,14 @@ ThicknessFit fit_thickness(const ThicknessConstraints& c, const ThicknessCoeffic
   std::vector<double> x = as_vector(ThicknessCorrelation(start).coefficients());
   ceres::Problem problem;
   for (const auto& d : c.yields)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<YieldResidual, 1, 3>(new YieldResidual{d}), nullptr, x.data());
-  for (const auto& d : c.roughness)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RoughnessResidual, 1, 3>(new RoughnessResidual{d}), nullptr,
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<YieldResidual, 1, 3>(new YieldResidual{d}), nullptr,
                              x.data());
+  for (const auto& d : c.roughness)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RoughnessResidual, 1, 3>(new RoughnessResidual{d}),
+                             nullptr, x.data());
   for (const auto& d : c.cutoffs)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CutoffResidual, 1, 3>(new CutoffResidual{d}), nullptr, x.data());
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CutoffResidual, 1, 3>(new CutoffResidual{d}), nullptr,
+                             x.data());
   const double lo[3] = {0.02, 1e-3, 0.05}, hi[3] = {1.0, 10.0, 1.0};
   for (int i = 0; i < 3; ++i) {
     problem.SetParameterLowerBound(x.data(), i, lo[i]);

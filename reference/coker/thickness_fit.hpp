@@ -8,13 +8,13 @@
 
 namespace wp::coker {
 
-struct YieldDatum {      // coke yield h(1)/h0 (3.3.2, condition 2)
+struct YieldDatum {           // coke yield h(1)/h0 (3.3.2, condition 2)
   double film, yield, sigma;  // h0 (m), yield (-), its uncertainty (-)
 };
-struct RoughnessDatum {  // final roughness h_a = h_a,0 + h(1)/2 (3.3.2, assumption 4)
+struct RoughnessDatum {                              // final roughness h_a = h_a,0 + h(1)/2 (3.3.2, assumption 4)
   double film, roughness, initial_roughness, sigma;  // m
 };
-struct CutoffDatum {     // h(t_c) = h_a at t_c = last sticky grid time + step/2 (3.4.1)
+struct CutoffDatum {                    // h(t_c) = h_a at t_c = last sticky grid time + step/2 (3.4.1)
   double film, roughness, time, sigma;  // m, m, normalized time, its uncertainty
 };
 struct ThicknessConstraints {

@@ -45,12 +45,24 @@ void temperature_map(SceneContext& ctx) {
       if (stated[i] > 0) same_times = same_times && std::abs(s.peak_time - stated[i]) < 1e-9;
     }
   }
-  std::vector<Column> cu{{"T (C)", T}}, cr{{"T (C)", T}}, cn{{"T (C)", T}}, cs{{"T (C)", T}, {"dry-out time (s)", tdry}};
-  Figure fu{"peak_velocity_map.png", "Peak critical velocity over temperature (fitted Arrhenius)", "T (C)", "peak u* (m/s)",
-            false, false, {}};
-  Figure fr{"agglomerate_map.png", fmt::format("Maximum agglomerate radius at u_c = {:g} m/s (3-9)", map_collision_velocity),
-            "T (C)", "R_agg (um)", false, false, {}};
-  Figure fs{"peak_time_map.png", "Reaction time of the peak (s) and dry-out time", "T (C)", "time (s)", false, true, {}};
+  std::vector<Column> cu{{"T (C)", T}}, cr{{"T (C)", T}}, cn{{"T (C)", T}},
+      cs{{"T (C)", T}, {"dry-out time (s)", tdry}};
+  Figure fu{"peak_velocity_map.png",
+            "Peak critical velocity over temperature (fitted Arrhenius)",
+            "T (C)",
+            "peak u* (m/s)",
+            false,
+            false,
+            {}};
+  Figure fr{"agglomerate_map.png",
+            fmt::format("Maximum agglomerate radius at u_c = {:g} m/s (3-9)", map_collision_velocity),
+            "T (C)",
+            "R_agg (um)",
+            false,
+            false,
+            {}};
+  Figure fs{
+      "peak_time_map.png", "Reaction time of the peak (s) and dry-out time", "T (C)", "time (s)", false, true, {}};
   fs.series.push_back({"dry-out time", "peak_time_map.csv", "T (C)", "dry-out time (s)", "dashed"});
   for (std::size_t i = 0; i < map_films_um.size(); ++i) {
     const std::string l = um_label(map_films_um[i]);
@@ -71,9 +83,10 @@ void temperature_map(SceneContext& ctx) {
                     fit.viscosity.slope / thesis_slope - 1.0, jump, Tolerance{1e-3, 0},
                     "u* = 9 mu St*/(8 rho R) with the film (hence St*) independent of T: the peak scales with mu(0.07) "
                     "= 1 mPa.s + 0.07 s, and the fixed 1 mPa.s shifts it by < 0.1 %");
-    ctx.we_got(fmt::format("{:g} C: thesis 3-4 peak (30 um, rule roughness) {:.4f} m/s; Arrhenius map {:.4f} m/s ({:+.1f} %); "
-                           "dry-out time {:.2f} s (thesis {:g} s).",
-                           tc, un.back(), un.back() * (1 + jump), 100 * jump, fit.dry_out_time, ck::thesis::dry_out_time(tc)));
+    ctx.we_got(
+        fmt::format("{:g} C: thesis 3-4 peak (30 um, rule roughness) {:.4f} m/s; Arrhenius map {:.4f} m/s ({:+.1f} %); "
+                    "dry-out time {:.2f} s (thesis {:g} s).",
+                    tc, un.back(), un.back() * (1 + jump), 100 * jump, fit.dry_out_time, ck::thesis::dry_out_time(tc)));
   }
   ctx.write_csv("thesis_nodes.csv", {{"T (C)", Tn}, {"u 30um thesis (m/s)", un}});
   fu.series.push_back({"30um, thesis 3-4 at its nodes", "thesis_nodes.csv", "T (C)", "u 30um thesis (m/s)", "points"});
@@ -89,17 +102,19 @@ void temperature_map(SceneContext& ctx) {
                  "the film, hence the peak position, is temperature-independent (3.3.2, condition 4); only mu scales");
   ctx.check_true("dry-out time decreases with temperature", "strictly decreasing", faster ? "yes" : "no", faster,
                  "the three stated dry-out times decrease (3.3.2)");
-  ctx.thesis_states("The thesis evaluates the model at 400, 503 and 530 C only; agglomeration tendency is lower at 530 "
-                    "than at 503 C (3.4.1, 3.5).");
-  ctx.we_got("Between the nodes the model uses Arrhenius laws fitted to the dry-out times and to the viscosity growth "
-             "rate in real time (coker-fits). The dry-out law is excellent; the viscosity law is not (3-4's real-time "
-             "rates are not Arrhenius), so the fitted map is smooth but differs from 3-4 at the nodes by the amounts "
-             "above, and the fitted peak at 30 um rises only gently from 530 down to 400 C instead of peaking at 503 C "
-             "as 3-4 does. The CLI uses 3-4 at the nodes and this map in between, so its output jumps at 503 and 530 C.");
+  ctx.thesis_states(
+      "The thesis evaluates the model at 400, 503 and 530 C only; agglomeration tendency is lower at 530 "
+      "than at 503 C (3.4.1, 3.5).");
+  ctx.we_got(
+      "Between the nodes the model uses Arrhenius laws fitted to the dry-out times and to the viscosity growth "
+      "rate in real time (coker-fits). The dry-out law is excellent; the viscosity law is not (3-4's real-time "
+      "rates are not Arrhenius), so the fitted map is smooth but differs from 3-4 at the nodes by the amounts "
+      "above, and the fitted peak at 30 um rises only gently from 530 down to 400 C instead of peaking at 503 C "
+      "as 3-4 does. The CLI uses 3-4 at the nodes and this map in between, so its output jumps at 503 and 530 C.");
 }
 
-const SceneInfo info{"coker-temperature-map", "Peak critical velocity and agglomerate size over temperature and film",
-                     "beyond Chapter 3 (Arrhenius fits of 3-4 and 3.3.2)"};
-WP_REGISTER_SCENE(info, temperature_map);
+WP_REGISTER_SCENE({"coker-temperature-map", "Peak critical velocity and agglomerate size over temperature and film",
+                   "beyond Chapter 3 (Arrhenius fits of 3-4 and 3.3.2)"},
+                  temperature_map);
 
 }  // namespace

@@ -21,7 +21,7 @@ void fig3_4(SceneContext& ctx) {
   rule_note(ctx, 503.0, g[2].peak_velocity);
 }
 
-const SceneInfo info{"fig3-4", "Critical velocity vs normalized reaction time at 503 C", "Fig. 3-4, section 3.4.1"};
-WP_REGISTER_SCENE(info, fig3_4);
+WP_REGISTER_SCENE({"fig3-4", "Critical velocity vs normalized reaction time at 503 C", "Fig. 3-4, section 3.4.1"},
+                  fig3_4);
 
 }  // namespace

@@ -9,7 +9,8 @@ using wp::core::Tolerance;
 
 void fig3_5(SceneContext& ctx) {
   const auto g = run_films(ctx, {530.0, "Fig. 3-5"});
-  ctx.thesis_states("At 530 C the peak for 30 um is around 1.75 m/s, lower than at 503 C; mu = 1472 mPa.s at t = 0.07.");
+  ctx.thesis_states(
+      "At 530 C the peak for 30 um is around 1.75 m/s, lower than at 503 C; mu = 1472 mPa.s at t = 0.07.");
   ctx.check_close("peak u*, 30 um, 530 C", 1.75, g[2].peak_velocity, Tolerance{0.005, 0}, "printed to 3 s.f.");
   ctx.check_close("mu(t = 0.07), 530 C (mPa.s)", 1472.0, g[2].at_peak.viscosity * 1e3, Tolerance{0.5, 0},
                   "printed as an integer in mPa.s");
@@ -26,7 +27,7 @@ void fig3_5(SceneContext& ctx) {
   rule_note(ctx, 530.0, g[2].peak_velocity);
 }
 
-const SceneInfo info{"fig3-5", "Critical velocity vs normalized reaction time at 530 C", "Fig. 3-5, section 3.4.1"};
-WP_REGISTER_SCENE(info, fig3_5);
+WP_REGISTER_SCENE({"fig3-5", "Critical velocity vs normalized reaction time at 530 C", "Fig. 3-5, section 3.4.1"},
+                  fig3_5);
 
 }  // namespace
