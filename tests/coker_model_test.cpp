@@ -257,6 +257,10 @@ TEST(CokerRegions, Table31) {
   EXPECT_FALSE(region_for_velocity(0.19).has_value());
   EXPECT_EQ(collision_outcome(2.5, 0.5), Outcome::coalesce);
   EXPECT_EQ(collision_outcome(0.4, 0.5), Outcome::rebound);
+  // 3.2.1: 0.2 -> 0.0057, 1.5 -> 0.318 m2/s2 (printed digits)
+  EXPECT_NEAR(granular_temperature(0.2), 0.0057, 0.00005);
+  EXPECT_NEAR(granular_temperature(1.5), 0.318, 0.0005);
+  EXPECT_DOUBLE_EQ(granular_temperature(3.0) / granular_temperature(1.5), 4.0);
 }
 
 TEST(CokerNoise, DeterministicAndStandardNormal) {

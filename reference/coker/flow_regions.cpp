@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "core/constants.hpp"
 #include "core/validate.hpp"
 
 namespace wp::coker {
@@ -40,6 +41,11 @@ std::optional<FlowRegion> region_for_velocity(double u) {
   if (u > 0.3) return FlowRegion::intermediate;
   if (u >= 0.2) return FlowRegion::well_mixed;
   return std::nullopt;
+}
+
+double granular_temperature(double u) {
+  core::require_non_negative("collision velocity", u);
+  return 4.0 * u * u / (9.0 * core::pi);  // 3.2.1
 }
 
 Outcome collision_outcome(double critical_velocity, double collision_velocity) {

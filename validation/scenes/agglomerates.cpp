@@ -71,8 +71,14 @@ void agglomerates(SceneContext& ctx) {
       "against 0.2 m/s gives 656 um and about 335 particles (3.4.2, porosity 0.5).");
   ctx.we_got(
       "Particle count read as N = (1 - porosity) (R_agg/R)^3 (solid volume of the agglomerate over one particle's). "
-      "The granular temperatures quoted with Table 3-1 (0.0057, 0.0127, 0.318 m2/s2 for 0.2, 0.3, 1.5 m/s) all "
-      "give theta/u_c^2 = 0.141-0.143; the extracted formula is garbled and is not used by the model.");
+      "Granular temperature read as theta = 4 u_c^2 / (9 pi) (the extraction '24 9 c u theta pi' is garbled).");
+  // 3.2.1: the granular temperatures quoted with the Table 3-1 velocities
+  constexpr std::array<std::array<double, 3>, 3> quoted{
+      {{0.2, 0.0057, 0.00005}, {0.3, 0.0127, 0.00005}, {1.5, 0.318, 0.0005}}};
+  for (const auto& [uc, theta, half_unit] : quoted)
+    ctx.check_close(fmt::format("granular temperature at u_c = {:g} m/s (m2/s2)", uc), theta,
+                    ck::granular_temperature(uc), Tolerance{half_unit, 0},
+                    "half a unit of the printed last digit (3.2.1)");
 }
 
 WP_REGISTER_SCENE({"agglomerates", "Maximum agglomerate size and particle count", "Eq. 3-9, section 3.4.2, Table 3-1"},
