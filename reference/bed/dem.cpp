@@ -79,16 +79,16 @@ void validate(const Particles& p, const Box& box, bool strict) {
 // Tangential force of one contact with Coulomb's limit (Cundall & Strack, as MFIX): the spring
 // xi (along t) grows by dt v_t; f_t = -k_t xi - eta_t v_t; if |f_t| > mu |f_n| the contact slides,
 // f_t is cut to mu |f_n| and the spring is reset to |xi| = mu |f_n| / k_t. Returns f_t on body i.
-inline double tangential_force(double& xi, double vt, double fn, double kt, double eta_t, double mu, double dt) {
-  double s = xi + dt * vt;
-  double ft = -kt * s - eta_t * vt;
+// Written with selects, not branches (stick and slide alternate unpredictably in a dense bed).
+inline double tangential_force(double& xi, double vt, double fn, double kt, double inv_kt, double eta_t, double mu,
+                               double dt) {
+  const double s = xi + dt * vt;
+  const double ft = -kt * s - eta_t * vt;
   const double limit = mu * std::abs(fn);
-  if (std::abs(ft) > limit) {
-    ft = std::copysign(limit, ft);
-    s = -ft / kt;
-  }
-  xi = s;
-  return ft;
+  const double cut = std::copysign(limit, ft);
+  const bool slides = std::abs(ft) > limit;
+  xi = slides ? -cut * inv_kt : s;
+  return slides ? cut : ft;
 }
 
 // Binary stream helpers for save/load.
@@ -141,6 +141,7 @@ Dem::Dem(const DemParams& p, Particles particles) : params_(p), p_(std::move(par
   validate(p_, params_.box, true);
   derive();
   for (auto& w : wall_xi_) w.assign(n, 0.0);
+  wall_on_.assign(n, 1);
   pair_start_.assign(n + 1, 0);
   build_neighbours();
 }
@@ -168,9 +169,10 @@ void Dem::derive() {
   kt_ = c.kt_factor * c.kn;
   cutoff_factor_ = 1.0 + params_.neighbour_skin;
   // A pair outside the list is farther apart than (1 + skin)(r_i + r_j) >= (r_i + r_j) + 2 skin r_min;
-  // it cannot touch before the two have moved a total of 2 skin r_min, i.e. before the bound on
-  // each particle's displacement since the rebuild reaches skin r_min.
-  rebuild_distance_ = params_.neighbour_skin * (n ? r_min : 0.0);
+  // it cannot touch before the two have moved a total of 2 skin r_min, i.e. before the largest
+  // displacement of any particle since the rebuild reaches skin r_min (Verlet's criterion).
+  const double rebuild_distance = params_.neighbour_skin * (n ? r_min : 0.0);
+  rebuild_distance2_ = rebuild_distance * rebuild_distance;
   if (n == 0) {
     stable_dt_ = max_dt_ = inf;
   } else {
@@ -194,6 +196,7 @@ void Dem::derive() {
   cells_y_ = std::max(1, static_cast<int>(std::min(params_.box.height / cell_size_, 1e6)));
   cell_start_.assign(static_cast<std::size_t>(cells_x_) * static_cast<std::size_t>(cells_y_) + 1, 0);
   cell_items_.assign(n, 0);
+  cell_of_.assign(n, 0);
 }
 
 double Dem::stable_time_step() const { return stable_dt_; }
@@ -209,46 +212,44 @@ void Dem::fail(const char* what, std::size_t i) const {
 
 void Dem::build_neighbours() {
   const std::size_t n = p_.size();
-  const double wx = params_.box.width / cells_x_, wy = params_.box.height / cells_y_;
-  auto cell_of = [&](std::size_t i, int& cx, int& cy) {
-    cx = std::clamp(static_cast<int>(p_.x[i] / wx), 0, cells_x_ - 1);
-    cy = std::clamp(static_cast<int>(p_.y[i] / wy), 0, cells_y_ - 1);
-  };
-  // Counting sort of the particles into cells.
+  const double inv_wx = cells_x_ / params_.box.width, inv_wy = cells_y_ / params_.box.height;
+  // Counting sort of the particles into row-major cells.
   std::fill(cell_start_.begin(), cell_start_.end(), 0u);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(p_.x[i]) || !std::isfinite(p_.y[i])) fail("non-finite position", i);
-    int cx, cy;
-    cell_of(i, cx, cy);
-    ++cell_start_[static_cast<std::size_t>(cy) * cells_x_ + cx + 1];
+    if (!std::isfinite(p_.x[i] + p_.y[i])) fail("non-finite position", i);
+    const int cx = std::clamp(static_cast<int>(p_.x[i] * inv_wx), 0, cells_x_ - 1);
+    const int cy = std::clamp(static_cast<int>(p_.y[i] * inv_wy), 0, cells_y_ - 1);
+    cell_of_[i] = static_cast<std::uint32_t>(cy * cells_x_ + cx);
+    ++cell_start_[cell_of_[i] + 1];
   }
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   new_start_.assign(cell_start_.begin(), cell_start_.end() - 1);  // fill cursors (reused below)
-  for (std::size_t i = 0; i < n; ++i) {
-    int cx, cy;
-    cell_of(i, cx, cy);
-    cell_items_[new_start_[static_cast<std::size_t>(cy) * cells_x_ + cx]++] = static_cast<std::uint32_t>(i);
-  }
+  for (std::size_t i = 0; i < n; ++i) cell_items_[new_start_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   // Pairs i < j within the cut-off, each i's partners sorted by j: the force sums then run in one
   // order whatever the skin or the rebuild times, so these never change a result.
   new_start_.resize(n + 1);
   new_j_.clear();
+  const double* x = p_.x.data();
+  const double* y = p_.y.data();
+  const double* rad = p_.radius.data();
   for (std::size_t i = 0; i < n; ++i) {
-    new_start_[i] = static_cast<std::uint32_t>(new_j_.size());
-    int cx, cy;
-    cell_of(i, cx, cy);
-    const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i];
-    for (int gy = std::max(0, cy - 1); gy <= std::min(cells_y_ - 1, cy + 1); ++gy)
-      for (int gx = std::max(0, cx - 1); gx <= std::min(cells_x_ - 1, cx + 1); ++gx) {
-        const std::size_t c = static_cast<std::size_t>(gy) * cells_x_ + gx;
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const std::uint32_t j = cell_items_[k];
-          if (j <= i) continue;
-          const double dx = p_.x[j] - xi, dy = p_.y[j] - yi, cut = cutoff_factor_ * (ri + p_.radius[j]);
-          if (dx * dx + dy * dy < cut * cut) new_j_.push_back(j);
-        }
+    const auto first = static_cast<std::uint32_t>(new_j_.size());
+    new_start_[i] = first;
+    const int cx = static_cast<int>(cell_of_[i]) % cells_x_, cy = static_cast<int>(cell_of_[i]) / cells_x_;
+    const double xi = x[i], yi = y[i], ri = rad[i];
+    const int gx0 = std::max(0, cx - 1), gx1 = std::min(cells_x_ - 1, cx + 1);
+    for (int gy = std::max(0, cy - 1); gy <= std::min(cells_y_ - 1, cy + 1); ++gy) {
+      // the three cells of a row are contiguous in cell_items_
+      const std::uint32_t k0 = cell_start_[gy * cells_x_ + gx0], k1 = cell_start_[gy * cells_x_ + gx1 + 1];
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        const std::uint32_t j = cell_items_[k];
+        if (j <= i) continue;
+        const double dx = x[j] - xi, dy = y[j] - yi, cut = cutoff_factor_ * (ri + rad[j]);
+        if (dx * dx + dy * dy < cut * cut) new_j_.push_back(j);
       }
-    std::sort(new_j_.begin() + new_start_[i], new_j_.end());
+    }
+    for (std::uint32_t a = first + 1; a < new_j_.size(); ++a)  // insertion sort: a handful of partners
+      for (std::uint32_t b = a; b > first && new_j_[b - 1] > new_j_[b]; --b) std::swap(new_j_[b - 1], new_j_[b]);
   }
   new_start_[n] = static_cast<std::uint32_t>(new_j_.size());
   // Carry the contact history over (both lists sorted by j within each i).
@@ -279,14 +280,17 @@ void Dem::build_neighbours() {
   pair_eta_.swap(new_eta_);
   pair_vn_.swap(new_vn_);
   pair_on_.swap(new_on_);
-  displacement_bound_ = 0.0;
+  x_ref_ = p_.x;  // capacity kept: no allocation after the first build
+  y_ref_ = p_.y;
+  max_displacement2_ = 0.0;
+  ++builds_;
 }
 
 void Dem::pair_forces(double dt) {
   const ContactParams& c = params_.contact;
   const std::size_t n = p_.size();
-  std::fill(fx_.begin(), fx_.end(), 0.0);
-  std::fill(fy_.begin(), fy_.end(), 0.0);
+  std::copy(p_.efx.begin(), p_.efx.end(), fx_.begin());  // external forces first, then the contacts
+  std::copy(p_.efy.begin(), p_.efy.end(), fy_.begin());
   std::fill(torque_.begin(), torque_.end(), 0.0);
   const double* x = p_.x.data();
   const double* y = p_.y.data();
@@ -298,7 +302,7 @@ void Dem::pair_forces(double dt) {
   double* fx = fx_.data();
   double* fy = fy_.data();
   double* tq = torque_.data();
-  const double kn = c.kn, kt = kt_, mu = c.friction, eta_t_factor = c.eta_t_factor;
+  const double kn = c.kn, kt = kt_, inv_kt = 1.0 / kt_, mu = c.friction, eta_t_factor = c.eta_t_factor;
   for (std::size_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], ri = rad[i], vxi = vx[i], vyi = vy[i], omi = om[i];
     double fxi = 0.0, fyi = 0.0, tqi = 0.0;
@@ -315,14 +319,14 @@ void Dem::pair_forces(double dt) {
         }
         continue;
       }
-      const double d = std::sqrt(d2);
-      const double nx = dx / d, ny = dy / d;  // unit normal from i to j
-      const double delta = rs - d;            // overlap
+      const double d = std::sqrt(d2), inv_d = 1.0 / d;
+      const double nx = dx * inv_d, ny = dy * inv_d;  // unit normal from i to j
+      const double delta = rs - d;                    // overlap
       if (delta > std::min(ri, rad[j])) fail("overlap beyond a radius with a neighbour", i);
       const double rvx = vxi - vx[j], rvy = vyi - vy[j];
       const double vn = rvx * nx + rvy * ny;  // > 0 while approaching
       // Lever arms from each centre to the plane of the contact circle (MFIX's DIST_CL, DIST_CI).
-      const double li = 0.5 * (d + (ri * ri - rad[j] * rad[j]) / d), lj = d - li;
+      const double li = 0.5 * (d + (ri * ri - rad[j] * rad[j]) * inv_d), lj = d - li;
       // Tangential relative velocity of the contact points along t = z x n = (-ny, nx).
       const double vt = -rvx * ny + rvy * nx + omi * li + om[j] * lj;
       if (!pair_on_[k]) {  // first touch: the collision velocity fixes this contact's e' and eta_n
@@ -344,7 +348,7 @@ void Dem::pair_forces(double dt) {
       }
       const double eta = pair_eta_[k];
       const double fn = kn * delta + eta * vn;  // repulsive magnitude; no clamp (MFIX)
-      const double ft = tangential_force(pair_xi_[k], vt, fn, kt, eta_t_factor * eta, mu, dt);
+      const double ft = tangential_force(pair_xi_[k], vt, fn, kt, inv_kt, eta_t_factor * eta, mu, dt);
       const double fxk = -fn * nx - ft * ny, fyk = -fn * ny + ft * nx;  // on i: -f_n n + f_t t
       fxi += fxk;
       fyi += fyk;
@@ -363,16 +367,16 @@ void Dem::walls_and_integrate(double dt) {
   const ContactParams& c = params_.contact;
   const std::size_t n = p_.size();
   const double W = params_.box.width, H = params_.box.height, g = params_.gravity;
-  const double kn = c.kn, kt = kt_, mu = c.friction, eta_t_factor = c.eta_t_factor;
+  const double kn = c.kn, kt = kt_, inv_kt = 1.0 / kt_, mu = c.friction, eta_t_factor = c.eta_t_factor;
   double* x = p_.x.data();
   double* y = p_.y.data();
   double* vx = p_.vx.data();
   double* vy = p_.vy.data();
   double* om = p_.omega.data();
-  double v2_max = 0.0;
+  double d2_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = p_.radius[i];
-    double fxi = fx_[i] + p_.efx[i], fyi = fy_[i] + p_.efy[i], tqi = torque_[i];
+    double fxi = fx_[i], fyi = fy_[i], tqi = torque_[i];
     // Wall k with outward normal (nx, ny) (from the centre to the wall) and overlap delta;
     // the same law as a pair with m_eff = m and the wall at rest.
     auto wall = [&](int k, double delta, double nx, double ny) {
@@ -387,34 +391,38 @@ void Dem::walls_and_integrate(double dt) {
       const double vt = -vx[i] * ny + vy[i] * nx + om[i] * l;
       const double eta = wall_eta_[i];
       const double fn = kn * delta + eta * vn;
-      const double ft = tangential_force(xi_w, vt, fn, kt, eta_t_factor * eta, mu, dt);
+      const double ft = tangential_force(xi_w, vt, fn, kt, inv_kt, eta_t_factor * eta, mu, dt);
       fxi += -fn * nx - ft * ny;
       fyi += -fn * ny + ft * nx;
       tqi += l * ft;
     };
-    wall(0, r - x[i], -1.0, 0.0);
-    wall(1, x[i] + r - W, 1.0, 0.0);
-    wall(2, r - y[i], 0.0, -1.0);
-    wall(3, y[i] + r - H, 0.0, 1.0);
+    // wall_on_[i]: the particle touched a wall last step, so its wall springs may need a reset
+    if (wall_on_[i] || x[i] < r || x[i] > W - r || y[i] < r || y[i] > H - r) {
+      wall(0, r - x[i], -1.0, 0.0);
+      wall(1, x[i] + r - W, 1.0, 0.0);
+      wall(2, r - y[i], 0.0, -1.0);
+      wall(3, y[i] + r - H, 0.0, 1.0);
+      wall_on_[i] = (x[i] < r) | (x[i] > W - r) | (y[i] < r) | (y[i] > H - r);
+    }
     // Symplectic Euler exactly as MFIX: v += dt (F/m + g); x += dt v; omega += dt T/I  (5-5..5-7)
     vx[i] += dt * (fxi * inv_mass_[i]);
     vy[i] += dt * (fyi * inv_mass_[i] - g);
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
     om[i] += dt * (tqi * inv_inertia_[i]);
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(om[i]) || !std::isfinite(vx[i]) ||
-        !std::isfinite(vy[i]))
-      fail("non-finite state", i);
-    v2_max = std::max(v2_max, vx[i] * vx[i] + vy[i] * vy[i]);
+    // One test for all five (a sum of finite numbers of DEM size is finite; NaN and inf propagate).
+    if (!std::isfinite(x[i] + y[i] + om[i] + vx[i] + vy[i])) fail("non-finite state", i);
+    const double ddx = x[i] - x_ref_[i], ddy = y[i] - y_ref_[i];
+    d2_max = std::max(d2_max, ddx * ddx + ddy * ddy);
   }
-  displacement_bound_ += dt * std::sqrt(v2_max);
+  max_displacement2_ = std::max(max_displacement2_, d2_max);
 }
 
 void Dem::step(double dt) {
   if (!(dt > 0.0 && dt <= max_dt_))
     throw core::ParameterError("dt", core::format_value(dt),
                                "(0, " + core::format_value(max_dt_) + "] (the stability limit)");
-  if (displacement_bound_ >= rebuild_distance_) build_neighbours();
+  if (max_displacement2_ >= rebuild_distance2_) build_neighbours();
   pair_forces(dt);
   walls_and_integrate(dt);
   time_ += dt;
@@ -472,13 +480,16 @@ void Dem::save(std::ostream& out) const {
   put(out, n);
   put(out, time_);
   put(out, steps_);
-  put(out, displacement_bound_);
+  put(out, max_displacement2_);
   put(out, stats_.impacts);
   put(out, stats_.sum_restitution);
   put(out, stats_.sum_normal_velocity);
   for (const auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.omega, &p_.radius, &p_.mass, &p_.inertia, &p_.efx, &p_.efy})
     put_vec(out, *v);
   for (const auto& w : wall_xi_) put_vec(out, w);
+  put_vec(out, wall_on_);
+  put_vec(out, x_ref_);
+  put_vec(out, y_ref_);
   put_vec(out, pair_start_);
   put_vec(out, pair_j_);
   put_vec(out, pair_xi_);
@@ -501,7 +512,7 @@ void Dem::load(std::istream& in) {
   Dem d = *this;
   d.time_ = get<double>(in);
   d.steps_ = get<long>(in);
-  d.displacement_bound_ = get<double>(in);
+  d.max_displacement2_ = get<double>(in);
   d.stats_.impacts = get<long>(in);
   d.stats_.sum_restitution = get<double>(in);
   d.stats_.sum_normal_velocity = get<double>(in);
@@ -509,6 +520,9 @@ void Dem::load(std::istream& in) {
                   &d.p_.efx, &d.p_.efy})
     get_vec(in, *v, n);
   for (auto& w : d.wall_xi_) get_vec(in, w, n);
+  get_vec(in, d.wall_on_, n);
+  get_vec(in, d.x_ref_, n);
+  get_vec(in, d.y_ref_, n);
   get_vec(in, d.pair_start_, n + 1);
   const std::uint64_t pairs = d.pair_start_.back();
   get_vec(in, d.pair_j_, pairs);

@@ -79,6 +79,7 @@ public:
   double spring_energy() const;       // normal + tangential springs of the current contacts, J
   long contacts() const;              // current particle-particle contacts
   long wall_contacts() const;         // current particle-wall contacts
+  long neighbour_builds() const { return builds_; }  // neighbour-list builds so far (not saved)
 
   void save(std::ostream& out) const;  // binary: the whole state incl. contact history
   void load(std::istream& in);         // core::InputError if the stream is not a matching save
@@ -95,7 +96,7 @@ private:
   // derived, fixed
   std::vector<double> inv_mass_, inv_inertia_, wall_eta_;
   double dry_eta_factor_ = 0.0, eta_t_factor_ = 0.0, kt_ = 0.0, cutoff_factor_ = 0.0;
-  double rebuild_distance_ = 0.0;  // rebuild when two particles may have closed the skin
+  double rebuild_distance2_ = 0.0;  // rebuild when a particle has moved this far (squared) since the last build
   double max_dt_ = 0.0, stable_dt_ = 0.0;
   // per-step work arrays
   std::vector<double> fx_, fy_, torque_;
@@ -106,16 +107,19 @@ private:
   std::vector<double> pair_vn_;    // collision velocity of the current contact, m/s
   std::vector<std::uint8_t> pair_on_;  // 1 while in contact
   // scratch of the rebuild
-  std::vector<std::uint32_t> cell_start_, cell_items_, new_start_, new_j_;
+  std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_, new_start_, new_j_;
   std::vector<double> new_xi_, new_eta_, new_vn_;
   std::vector<std::uint8_t> new_on_;
   int cells_x_ = 0, cells_y_ = 0;
   double cell_size_ = 0.0;
   // walls: 0 left, 1 right, 2 bottom, 3 top; tangential spring per particle and wall
   std::vector<double> wall_xi_[4];
-  double displacement_bound_ = 0.0;  // sum over steps since the rebuild of dt * max |v|
+  std::vector<std::uint8_t> wall_on_;  // touched a wall at the last step
+  std::vector<double> x_ref_, y_ref_;  // positions at the last build
+  double max_displacement2_ = 0.0;     // largest squared displacement since then
   double time_ = 0.0;
   long steps_ = 0;
+  long builds_ = 0;
   ImpactStats stats_;
 };
 
