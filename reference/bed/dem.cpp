@@ -44,8 +44,6 @@ void validate(const DemParams& p) {
   core::require_range("wet_floor", c.wet_floor, 0.0, 1.0, true, false);
   core::require_positive("box.width", p.box.width);
   core::require_positive("box.height", p.box.height);
-  core::require_range("box.width", p.box.width, 0.0, inf, true, true);
-  core::require_range("box.height", p.box.height, 0.0, inf, true, true);
   core::require_finite("gravity", p.gravity);
   core::require_range("neighbour_skin", p.neighbour_skin, 0.0, 10.0, true, false);
 }
