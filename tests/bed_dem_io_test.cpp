@@ -17,10 +17,14 @@ using namespace wp;
 
 namespace {
 
+// Centres 4.2 mm apart (0.2 mm gaps): contacts form within a few hundred steps.
 bed::Particles lattice(int columns, int rows) {
   bed::Lattice l;
   l.columns = columns;
   l.rows = rows;
+  l.spacing = 4.2e-3;
+  l.origin = 2.5e-3;
+  l.jitter = 0.1e-3;
   const auto pos = bed::lattice_positions(l);
   return bed::make_spheres(pos.x, pos.y, 2e-3, 2700.0);
 }
@@ -90,7 +94,7 @@ TEST(BedDem, SaveLoadContinuesBitwiseIdentically) {
   bed::DemParams p;
   p.contact.friction = 0.3;
   bed::Dem a(p, lattice(10, 12));
-  for (int k = 0; k < 3000; ++k) a.step(1.3e-5);
+  for (int k = 0; k < 5000; ++k) a.step(1.3e-5);
   ASSERT_GT(a.contacts(), 20);  // contact history is live at the save
   std::stringstream saved;
   a.save(saved);

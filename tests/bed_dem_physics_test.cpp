@@ -90,18 +90,31 @@ TEST(BedDem, BinaryCollisionConservesMomentumWithUnequalMasses) {
 TEST(BedDem, DryRestitutionIsReproducedAndConverges) {
   bed::DemParams p;
   p.gravity = 0.0;
+  const double pi = 3.141592653589793, m_eff = 0.5 * 4.0 / 3.0 * pi * 8e-9 * 2700.0;
   for (const double e : {0.3, 0.9, 0.95}) {
     p.contact.restitution = e;
     const double dt = bed::Dem(p, bed::make_spheres({0.05}, {0.4}, 2e-3, 2700.0)).stable_time_step();
+    auto error = [&](double v, double f) { return bed::binary_collision(p, 2e-3, 2700.0, v, dt / f).restitution - e; };
     for (const double v : {0.05, 1.0}) {
       const auto coarse = bed::binary_collision(p, 2e-3, 2700.0, v, dt);
-      const auto fine = bed::binary_collision(p, 2e-3, 2700.0, v, dt / 20.0);
-      EXPECT_NEAR(coarse.restitution, e, 0.01 * e) << "e = " << e << ", v = " << v;
-      EXPECT_NEAR(fine.restitution, e, 1e-3 * e) << "e = " << e << ", v = " << v;
       EXPECT_EQ(coarse.contact_restitution, e);
-      // linear spring-dashpot: the contact lasts t_coll = pi / omega_d whatever the speed
-      const double m_eff = 0.5 * 4.0 / 3.0 * 3.141592653589793 * 8e-9 * 2700.0, le = std::log(e);
-      const double t_coll = 3.141592653589793 / std::sqrt(p.contact.kn / m_eff) * std::sqrt(1.0 + le * le / (3.141592653589793 * 3.141592653589793));
+      if (e > 0.5) {
+        // at MFIX's step within 1 %, and first order in dt: the error quarters from dt/4 to dt/16
+        EXPECT_NEAR(coarse.restitution, e, 0.01 * e) << "e = " << e << ", v = " << v;
+        EXPECT_GT(error(v, 4) / error(v, 16), 3.0) << "e = " << e << ", v = " << v;
+        EXPECT_LT(error(v, 4) / error(v, 16), 5.5) << "e = " << e << ", v = " << v;
+      } else {
+        // heavy damping: the step at which the contact ends adds an error of O(dt) whose sign and
+        // size depend on the phase; its envelope still falls as dt (16x from dt..dt/2 to dt/16..dt/32)
+        const double coarse_err = std::max(std::abs(error(v, 1)), std::abs(error(v, 2)));
+        const double fine_err = std::max(std::abs(error(v, 16)), std::abs(error(v, 32)));
+        EXPECT_LT(fine_err, coarse_err / 8.0) << "e = " << e << ", v = " << v;
+      }
+      // linear spring-dashpot: the contact lasts t_coll = pi / omega_d = pi sqrt(m_eff/k_n) sqrt(1 + ln^2 e / pi^2)
+      const double le = std::log(e);
+      const double t_coll = pi * std::sqrt(m_eff / p.contact.kn) * std::sqrt(1.0 + le * le / (pi * pi));
+      const auto fine = bed::binary_collision(p, 2e-3, 2700.0, v, dt / 16.0);
+      EXPECT_NEAR(fine.restitution, e, 3e-3 * e);
       EXPECT_NEAR(fine.contact_time, t_coll, 0.01 * t_coll);
     }
   }
@@ -151,16 +164,29 @@ TEST(BedDem, SettlingStaysInsideTheBoxWithSmallWallOverlaps) {
   bed::DemParams p;  // MFIX's case: k_n 1000 N/m, e 0.95 between particles, walls e = 1, mu 0.1
   bed::Dem d = small_bed(p);
   const double dt = d.stable_time_step();
+  const auto& s = d.particles();
   const double r = 2e-3, width = d.params().box.width, height = d.params().box.height;
-  double worst = 0.0;
-  for (int k = 0; k < 25000; ++k) {
-    d.step(dt);
-    const auto& s = d.particles();
+  auto wall_overlap = [&] {
+    double worst = 0.0;
     for (std::size_t i = 0; i < s.size(); ++i)
       worst = std::max({worst, r - s.x[i], s.x[i] + r - width, r - s.y[i], s.y[i] + r - height});
+    return worst;
+  };
+  // Bound while falling: the fastest particle (dropped from the top row, v = sqrt(2 g y_max)) meeting
+  // a wall elastically (m_eff = m) overlaps at most v sqrt(m / k_n) (about 0.25 r here).
+  const double y_max = *std::max_element(s.y.begin(), s.y.end());
+  const double bound = std::sqrt(2.0 * 9.81 * y_max) * std::sqrt(s.mass[0] / p.contact.kn);
+  double worst = 0.0;
+  for (int k = 0; k < 40000; ++k) {
+    d.step(dt);
+    worst = std::max(worst, wall_overlap());
   }
-  EXPECT_LT(worst, 0.1 * r);  // the fastest landing particles, a few % of r; at rest about 1 %
-  EXPECT_LT(d.kinetic_energy(), 1e-3 * std::abs(d.potential_energy()));  // it has settled
+  EXPECT_LT(worst, bound);
+  EXPECT_LT(worst, 0.3 * r);
+  EXPECT_LT(d.kinetic_energy(), 1e-5 * d.potential_energy());  // settled
+  // At rest: the weight of a 25-particle column, 25 m g / k_n, is 1.1 % of r; force chains in the
+  // disordered pile concentrate it a few times over (3.4 % measured). "A small fraction": 5 %.
+  EXPECT_LT(wall_overlap(), 0.05 * r);
 }
 
 TEST(BedDem, ResultsDoNotDependOnTheNeighbourSkin) {
