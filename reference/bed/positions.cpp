@@ -1,5 +1,7 @@
 #include "bed/positions.hpp"
 
+#include <cmath>
+
 #include "core/validate.hpp"
 
 namespace wp::bed {
@@ -28,11 +30,14 @@ Positions lattice_positions(const Lattice& l) {
   p.x.reserve(n);
   p.y.reserve(n);
   std::uint64_t s = l.seed;
-  for (int j = 0; j < l.rows; ++j)
+  const double pitch = l.hexagonal ? 0.5 * std::sqrt(3.0) * l.spacing : l.spacing;
+  for (int j = 0; j < l.rows; ++j) {
+    const double shift = l.hexagonal && j % 2 == 1 ? 0.5 * l.spacing : 0.0;
     for (int i = 0; i < l.columns; ++i) {
-      p.x.push_back(l.origin + l.spacing * i + l.jitter * uniform_pm1(s));
-      p.y.push_back(l.origin + l.spacing * j);
+      p.x.push_back(l.origin + shift + l.spacing * i + l.jitter * uniform_pm1(s));
+      p.y.push_back(l.origin + pitch * j);
     }
+  }
   return p;
 }
 

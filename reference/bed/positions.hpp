@@ -13,6 +13,7 @@ struct Lattice {
   double origin = 6e-3;   // m, first centre at (origin, origin)
   double jitter = 0.9e-3; // m, x offset uniform in [-jitter, jitter]
   std::uint64_t seed = 1;
+  bool hexagonal = false;  // rows spacing sqrt(3)/2 apart, every odd row shifted by spacing/2 (close packing)
 };
 
 struct Positions {
