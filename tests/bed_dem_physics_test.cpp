@@ -215,3 +215,23 @@ TEST(BedDem, StableStepIsMfixsCollisionTimeOverFifty) {
   EXPECT_NEAR(d.stable_time_step(), 1.34e-5, 0.005e-5);  // data/mfix-fluid-bed-2d.md: "about 1.34e-5 s"
   EXPECT_GT(d.max_time_step(), 10.0 * d.stable_time_step());
 }
+
+#include "bed/dem_contact.hpp"
+
+TEST(BedDemContact, KernelsMatchTheirDefinitions) {
+  namespace c = bed::contact;
+  const double pi = 3.141592653589793;
+  EXPECT_EQ(c::dashpot_factor(1.0), 0.0);                 // e = 1: no dashpot
+  EXPECT_NEAR(c::dashpot_factor(1e-300), 2.0, 0.01);      // e -> 0: critical damping 2 sqrt(m k)
+  EXPECT_NEAR(c::normal_dashpot(0.5, 2e-4, 1000.0), 2.0 * std::sqrt(0.2) * std::log(2.0) / std::sqrt(pi * pi + std::log(2.0) * std::log(2.0)), 1e-15);
+  EXPECT_DOUBLE_EQ(c::collision_time(1000.0, 2e-4, 1.0), pi * std::sqrt(2e-4 / 1000.0));
+  EXPECT_DOUBLE_EQ(c::effective_mass(2.0, 2.0), 1.0);
+  // sticking: the spring grows by dt v_t and pulls back
+  double xi = 0.0;
+  EXPECT_DOUBLE_EQ(c::tangential_force(xi, 1e-3, 1.0, 100.0, 0.01, 0.0, 0.5, 1e-3), -1e-4);
+  EXPECT_DOUBLE_EQ(xi, 1e-6);
+  // sliding: cut to mu |f_n| against the motion, spring reset to mu |f_n| / k_t
+  xi = 0.0;
+  EXPECT_DOUBLE_EQ(c::tangential_force(xi, 10.0, -1.0, 100.0, 0.01, 0.0, 0.5, 1e-3), -0.5);
+  EXPECT_DOUBLE_EQ(xi, 0.005);
+}

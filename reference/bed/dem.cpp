@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "bed/dem_contact.hpp"
 #include "collision/energy_model.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -20,18 +21,8 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// eta_n = c(e) sqrt(m_eff k_n) with c(e) = 2 |ln e| / sqrt(pi^2 + ln^2 e)  (5-10); c(1) = 0.
-double dashpot_factor(double e) {
-  const double l = std::log(e);
-  return 2.0 * std::abs(l) / std::sqrt(core::pi * core::pi + l * l);
-}
-
-// Collision time of one linear spring-dashpot contact (MFIX):
-// t_coll = pi / sqrt(k_n/m_eff - eta_n^2/(4 m_eff^2)) = pi / sqrt(k_n/m_eff (1 - c^2/4)).
-double collision_time(double kn, double m_eff, double e) {
-  const double c = dashpot_factor(e);
-  return core::pi / std::sqrt(kn / m_eff * (1.0 - 0.25 * c * c));
-}
+using contact::collision_time;
+using contact::dashpot_factor;
 
 void validate(const DemParams& p) {
   const ContactParams& c = p.contact;
@@ -74,20 +65,7 @@ void validate(const Particles& p, const Box& box, bool strict) {
   }
 }
 
-// Tangential force of one contact with Coulomb's limit (Cundall & Strack, as MFIX): the spring
-// xi (along t) grows by dt v_t; f_t = -k_t xi - eta_t v_t; if |f_t| > mu |f_n| the contact slides,
-// f_t is cut to mu |f_n| and the spring is reset to |xi| = mu |f_n| / k_t. Returns f_t on body i.
-// Written with selects, not branches (stick and slide alternate unpredictably in a dense bed).
-inline double tangential_force(double& xi, double vt, double fn, double kt, double inv_kt, double eta_t, double mu,
-                               double dt) {
-  const double s = xi + dt * vt;
-  const double ft = -kt * s - eta_t * vt;
-  const double limit = mu * std::abs(fn);
-  const double cut = std::copysign(limit, ft);
-  const bool slides = std::abs(ft) > limit;
-  xi = slides ? -cut * inv_kt : s;
-  return slides ? cut : ft;
-}
+using contact::tangential_force;
 
 // Binary stream helpers for save/load.
 template <class T>
@@ -328,7 +306,7 @@ void Dem::pair_forces(double dt) {
       // Tangential relative velocity of the contact points along t = z x n = (-ny, nx).
       const double vt = -rvx * ny + rvy * nx + omi * li + om[j] * lj;
       if (!pair_on_[k]) {  // first touch: the collision velocity fixes this contact's e' and eta_n
-        const double m_eff = mass[i] * mass[j] / (mass[i] + mass[j]);
+        const double m_eff = contact::effective_mass(mass[i], mass[j]);
         double e_factor = dry_eta_factor_;
         double e = c.restitution;
         if (c.wet) {
@@ -345,7 +323,7 @@ void Dem::pair_forces(double dt) {
         stats_.sum_normal_velocity += vn;
       }
       const double eta = pair_eta_[k];
-      const double fn = kn * delta + eta * vn;  // repulsive magnitude; no clamp (MFIX)
+      const double fn = contact::normal_force(kn, delta, eta, vn);
       const double ft = tangential_force(pair_xi_[k], vt, fn, kt, inv_kt, eta_t_factor * eta, mu, dt);
       const double fxk = -fn * nx - ft * ny, fyk = -fn * ny + ft * nx;  // on i: -f_n n + f_t t
       fxi += fxk;
@@ -388,7 +366,7 @@ void Dem::walls_and_integrate(double dt) {
       const double vn = vx[i] * nx + vy[i] * ny;
       const double vt = -vx[i] * ny + vy[i] * nx + om[i] * l;
       const double eta = wall_eta_[i];
-      const double fn = kn * delta + eta * vn;
+      const double fn = contact::normal_force(kn, delta, eta, vn);
       const double ft = tangential_force(xi_w, vt, fn, kt, inv_kt, eta_t_factor * eta, mu, dt);
       fxi += -fn * nx - ft * ny;
       fyi += -fn * ny + ft * nx;
