@@ -262,6 +262,27 @@ void Dem::build_neighbours() {
   ++builds_;
 }
 
+// First touch of pair k = (i, j): the collision velocity v_n fixes this contact's e' and eta_n
+// for its whole duration; the impact is counted.
+void Dem::begin_contact(std::uint32_t k, std::size_t i, std::size_t j, double vn) {
+  const ContactParams& c = params_.contact;
+  const double m_eff = contact::effective_mass(p_.mass[i], p_.mass[j]);
+  double e_factor = dry_eta_factor_;
+  double e = c.restitution;
+  if (c.wet) {
+    const double u0 = 0.5 * vn;  // each particle's approach speed in the centre-of-mass frame
+    e = u0 > 0.0 ? std::max(c.wet_floor, collision::wet_restitution(*c.wet, u0)) : c.wet_floor;
+    e_factor = dashpot_factor(e);
+  }
+  pair_on_[k] = 1;
+  pair_eta_[k] = e_factor * std::sqrt(m_eff * c.kn);  // 5-10
+  pair_vn_[k] = vn;
+  pair_xi_[k] = 0.0;
+  ++stats_.impacts;
+  stats_.sum_restitution += e;
+  stats_.sum_normal_velocity += vn;
+}
+
 void Dem::pair_forces(double dt) {
   const ContactParams& c = params_.contact;
   const std::size_t n = p_.size();
@@ -274,7 +295,6 @@ void Dem::pair_forces(double dt) {
   const double* vy = p_.vy.data();
   const double* om = p_.omega.data();
   const double* rad = p_.radius.data();
-  const double* mass = p_.mass.data();
   double* fx = fx_.data();
   double* fy = fy_.data();
   double* tq = torque_.data();
@@ -305,23 +325,7 @@ void Dem::pair_forces(double dt) {
       const double li = 0.5 * (d + (ri * ri - rad[j] * rad[j]) * inv_d), lj = d - li;
       // Tangential relative velocity of the contact points along t = z x n = (-ny, nx).
       const double vt = -rvx * ny + rvy * nx + omi * li + om[j] * lj;
-      if (!pair_on_[k]) {  // first touch: the collision velocity fixes this contact's e' and eta_n
-        const double m_eff = contact::effective_mass(mass[i], mass[j]);
-        double e_factor = dry_eta_factor_;
-        double e = c.restitution;
-        if (c.wet) {
-          const double u0 = 0.5 * vn;  // each particle's approach speed in the centre-of-mass frame
-          e = u0 > 0.0 ? std::max(c.wet_floor, collision::wet_restitution(*c.wet, u0)) : c.wet_floor;
-          e_factor = dashpot_factor(e);
-        }
-        pair_on_[k] = 1;
-        pair_eta_[k] = e_factor * std::sqrt(m_eff * kn);  // 5-10
-        pair_vn_[k] = vn;
-        pair_xi_[k] = 0.0;
-        ++stats_.impacts;
-        stats_.sum_restitution += e;
-        stats_.sum_normal_velocity += vn;
-      }
+      if (!pair_on_[k]) begin_contact(k, i, j, vn);  // first touch
       const double eta = pair_eta_[k];
       const double fn = contact::normal_force(kn, delta, eta, vn);
       const double ft = tangential_force(pair_xi_[k], vt, fn, kt, inv_kt, eta_t_factor * eta, mu, dt);

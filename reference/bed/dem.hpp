@@ -87,6 +87,7 @@ public:
 private:
   void derive();  // validated-parameter constants, inverse masses, cells
   void build_neighbours();
+  [[gnu::noinline, gnu::cold]] void begin_contact(std::uint32_t k, std::size_t i, std::size_t j, double vn);
   void pair_forces(double dt);
   void walls_and_integrate(double dt);
   [[noreturn]] void fail(const char* what, std::size_t particle) const;
