@@ -235,3 +235,18 @@ TEST(BedDemContact, KernelsMatchTheirDefinitions) {
   EXPECT_DOUBLE_EQ(c::tangential_force(xi, 10.0, -1.0, 100.0, 0.01, 0.0, 0.5, 1e-3), -0.5);
   EXPECT_DOUBLE_EQ(xi, 0.005);
 }
+
+TEST(BedDem, WallRestitutionUsesTheParticleMass) {
+  // A wall is a contact with m_eff = m: a particle thrown at the floor comes back at e_w times its speed.
+  bed::DemParams p;
+  p.gravity = 0.0;
+  p.contact.wall_restitution = 0.8;
+  bed::Particles q = bed::make_spheres({0.05}, {0.0021}, 2e-3, 2700.0);
+  q.vy[0] = -0.5;
+  bed::Dem d(p, q);
+  const double t_wall = bed::contact::collision_time(p.contact.kn, q.mass[0], 0.8);
+  for (int k = 0; k < 2000 && (d.particles().vy[0] <= 0.0 || d.wall_contacts() > 0); ++k) d.step(t_wall / 400.0);
+  EXPECT_EQ(d.wall_contacts(), 0);
+  EXPECT_NEAR(d.particles().vy[0], 0.4, 0.4 * 5e-3);
+  EXPECT_EQ(d.impact_stats().impacts, 0);  // walls are not counted as impacts
+}
