@@ -49,7 +49,7 @@ double mean_height(const Dem& d) {
 
 void BM_BedDemStep(benchmark::State& state) {
   const int widths = static_cast<int>(state.range(0));
-  Dem d = dense_bed(widths, 0.2);
+  Dem d = dense_bed(widths, DemParams{}.neighbour_skin);
   const auto n = static_cast<double>(d.particles().size());
   for (auto _ : state) d.step(dt);
   state.SetLabel("bed DEM step, dense bed, N = " + std::to_string(static_cast<long>(n)) + ", box " +
@@ -61,22 +61,23 @@ void BM_BedDemStep(benchmark::State& state) {
 BENCHMARK(BM_BedDemStep)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 
 // The skin sets how long the lists are and how often they are rebuilt; the result is bitwise the
-// same (rel_error: mean height after 300 steps against skin 0.2, computed outside the timed loop).
+// same (rel_error: mean height after 300 steps against the default skin, computed outside the timed loop).
 void BM_BedDemStepSkin(benchmark::State& state) {
   const double skin = static_cast<double>(state.range(0)) / 100.0;
   Dem d = dense_bed(1, skin);
   const auto n = static_cast<double>(d.particles().size());
   for (auto _ : state) d.step(dt);
-  Dem a = dense_bed(1, skin), b = dense_bed(1, 0.2);
+  Dem a = dense_bed(1, skin), b = dense_bed(1, DemParams{}.neighbour_skin);
   for (int k = 0; k < 300; ++k) {
     a.step(dt);
     b.step(dt);
   }
-  state.SetLabel("bed DEM step, dense bed, N = 2400, neighbour skin " + std::to_string(skin).substr(0, 4));
+  state.SetLabel("bed DEM step, dense bed, N = 2400, neighbour skin " + std::to_string(skin).substr(0, 4) +
+                 (skin == 0.2 ? " (MFIX)" : ""));
   state.counters["particle_steps_per_second"] =
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["rel_error"] = std::abs(mean_height(a) / mean_height(b) - 1.0);
 }
-BENCHMARK(BM_BedDemStepSkin)->Arg(10)->Arg(40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BedDemStepSkin)->Arg(10)->Arg(20)->Arg(80)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

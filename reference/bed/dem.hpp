@@ -38,7 +38,9 @@ struct DemParams {
   ContactParams contact;
   Box box;
   double gravity = 9.81;        // m/s^2, along -y
-  double neighbour_skin = 0.2;  // pairs kept while |x_i - x_j| < (1 + skin)(r_i + r_j) (MFIX: 1.2)
+  // Pairs kept while |x_i - x_j| < (1 + skin)(r_i + r_j) (MFIX: 1.2, skin 0.2). Results are bitwise
+  // independent of it (dem.cpp); 0.4 halves the rebuilds of a fast bed for a few cheap pair tests more.
+  double neighbour_skin = 0.4;
 };
 
 // Over the new particle-particle contacts since the last reset (walls not counted).
