@@ -159,17 +159,22 @@ void Dem::derive() {
     // the step matrix has det 1 - 2 zeta w dt and trace 2 - (w dt)^2 - 2 zeta w dt, stable (Jury) iff
     // (w dt)^2 + 4 zeta w dt < 4, i.e. w dt < 2 (sqrt(1 + zeta^2) - zeta). The stiffest mode of a 2D
     // close packing (6 contacts, normal and tangential springs with rotation) is bounded by
-    // Gershgorin's circles at w^2 <= 12 k_n / m_min (the pair alone: 2 k_n / m_min).
+    // Gershgorin's circles at w^2 <= 12 k_n / m_min (the pair alone: 2 k_n / m_min). A strongly
+    // polydisperse packing (more than 6 contacts on a light particle) could need a smaller step.
     double e_min = std::min(c.restitution, c.wall_restitution);
     if (c.wet) e_min = std::min(e_min, c.wet_floor);
     const double zeta = 0.5 * dashpot_factor(e_min);
     const double w = std::sqrt(12.0 * c.kn / m_min);
     max_dt_ = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;
   }
-  // Cells at least as wide as the largest cut-off: every listed pair lies in adjacent cells.
+  // Cells at least as wide as the largest cut-off: every listed pair lies in adjacent cells. In a
+  // box far larger than the particles the cells grow so that there are at most about 4 N of them.
   cell_size_ = std::max(cutoff_factor_ * 2.0 * r_max, 1e-300);
-  cells_x_ = std::max(1, static_cast<int>(std::min(params_.box.width / cell_size_, 1e6)));
-  cells_y_ = std::max(1, static_cast<int>(std::min(params_.box.height / cell_size_, 1e6)));
+  const double area_cells = params_.box.width * params_.box.height / (cell_size_ * cell_size_);
+  const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
+  if (area_cells > max_cells) cell_size_ *= std::sqrt(area_cells / max_cells);
+  cells_x_ = std::max(1, static_cast<int>(params_.box.width / cell_size_));
+  cells_y_ = std::max(1, static_cast<int>(params_.box.height / cell_size_));
   cell_start_.assign(static_cast<std::size_t>(cells_x_) * static_cast<std::size_t>(cells_y_) + 1, 0);
   cell_items_.assign(n, 0);
   cell_of_.assign(n, 0);
