@@ -38,7 +38,9 @@ nlohmann::json settle(const SettleOptions& o) {
   wp::core::require_positive("--time", o.time);
   wp::bed::Dem dem(p, wp::bed::make_spheres(table.column("x_m").values, table.column("y_m").values, radius, density));
   const double dt = o.dt > 0.0 ? o.dt : dem.stable_time_step();
-  wp::core::require_range("--dt", dt, 0.0, dem.max_time_step(), true, false);
+  if (!(dt > 0.0 && dt <= dem.max_time_step()))
+    throw wp::core::ParameterError("--dt", wp::core::format_value(dt),
+                                   "(0, " + wp::core::format_value(dem.max_time_step()) + "] (the stability limit)");
   const auto steps = static_cast<long>(std::ceil(o.time / dt - 1e-9));
 
   const std::clock_t cpu0 = std::clock();
