@@ -67,9 +67,11 @@ double max_abs_error(const Sweep& s) {
   return m;
 }
 
-double max_rel_error(const Sweep& s) {
+// Over the velocities whose e' is at least e_min.
+double max_rel_error(const Sweep& s, double e_min = 0.0) {
   double m = 0.0;
-  for (std::size_t k = 0; k < s.v_rel.size(); ++k) m = std::max(m, core::relative_difference(s.measured[k], s.expected[k]));
+  for (std::size_t k = 0; k < s.v_rel.size(); ++k)
+    if (s.expected[k] >= e_min) m = std::max(m, core::relative_difference(s.measured[k], s.expected[k]));
   return m;
 }
 
@@ -115,11 +117,12 @@ void run(SceneContext& ctx) {
       "C3 coating (h = 0.1 mm, r_w = {:.3g} mm, rho_w = {:.4g} kg/m3), 10 mPa s, k_n = 1000 N/m; critical u0 = "
       "{:.4g} m/s. Collision velocity = normal relative velocity at first touch, u0 = v_rel/2. Dry: largest relative "
       "error {:.2g} %. Wet at the bed's step dt = t_coll/50 = {:.3g} s: largest absolute error {:.3g}, largest relative "
-      "error {:.3g} %; at dt/10: {:.3g} and {:.3g} %. The error is the DEM's time discretisation of the contact (it "
+      "error {:.3g} % ({:.3g} % where e' >= 0.05); at dt/10: {:.3g} and {:.3g} % ({:.3g} % where e' >= 0.05). The error is the DEM's time discretisation of the contact (it "
       "begins and ends between steps), first order in dt; it matters where e' is small: near the critical velocity "
-      "the dashpot is close to critical damping and the last step's damping force is a large part of the rebound.",
-      r * 1e3, rho, u_star, 100.0 * max_rel_error(dry), dt, e_abs50, 100.0 * max_rel_error(wet50), e_abs500,
-      100.0 * max_rel_error(wet500)));
+      "the dashpot is close to critical damping and the last step's damping force is a large part of the rebound. MFIX-DEM (same integrator, same step) "
+      "shares this error, so the thesis's bed ran with it too.",
+      r * 1e3, rho, u_star, 100.0 * max_rel_error(dry), dt, e_abs50, 100.0 * max_rel_error(wet50),
+      100.0 * max_rel_error(wet50, 0.05), e_abs500, 100.0 * max_rel_error(wet500), 100.0 * max_rel_error(wet500, 0.05)));
   const core::Tolerance one_percent{0.0, 0.01};
   ctx.check_close("dry: largest relative error of e over the velocity range, dt = t_coll/50", 0.0, max_rel_error(dry),
                   {0.01, 0.0}, "the issue's 1 %");
@@ -128,6 +131,10 @@ void run(SceneContext& ctx) {
                   "the issue's 1 %, relative, at every velocity including those next to the critical one");
   ctx.check_close("wet: largest absolute error of e' over the velocity range, dt = t_coll/50", 0.0, e_abs50,
                   {0.01, 0.0}, "1 % of the restitution's range [0, 1]");
+  ctx.check_close("wet: largest relative error of e' over the velocity range, dt = t_coll/500", 0.0,
+                  max_rel_error(wet500), {0.01, 0.0}, "the issue's 1 %, at a step ten times finer than the bed's");
+  ctx.check_close("wet: largest absolute error of e' over the velocity range, dt = t_coll/500", 0.0, e_abs500,
+                  {0.01, 0.0}, "1 % of the restitution's range [0, 1], at a step ten times finer than the bed's");
   ctx.check_true("wet: the error is the time step's (first order: dt/10 cuts it by more than 5x)",
                  "max |error| at dt/10 < max |error| at dt / 5", fmt::format("{:.3g} vs {:.3g}", e_abs500, e_abs50),
                  e_abs500 < e_abs50 / 5.0, "first-order convergence would give 10x; 5x leaves room for the phase of "
