@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
@@ -142,12 +143,21 @@ std::string speed_section(const fs::path& bench_json) {
                                b["context"].value("mhz_per_cpu", 0), b["context"].value("host_name", "")) +
                    "Error is measured against the tightest reference of each model (the benchmark's `rel_error` "
                    "counter; `-` where the row is a reference itself).\n\n"
-                   "| benchmark | what | CPU time per evaluation | relative error |\n|---|---|---|---|\n";
+                   "| benchmark | what | CPU time per evaluation | relative error | other counters |\n|---|---|---|---|---|\n";
+  static const std::set<std::string> standard = {
+      "name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions", "repetition_index",
+      "threads", "iterations", "real_time", "cpu_time", "time_unit", "label", "rel_error", "aggregate_name",
+      "aggregate_unit", "error_occurred", "error_message"};
   for (const auto& r : b["benchmarks"]) {
     const double t = r.value("cpu_time", 0.0);  // CPU time: the machine may be shared
     const std::string unit = r.value("time_unit", "ns");
     const std::string err = r.contains("rel_error") ? fmt::format("{:.2e}", r["rel_error"].get<double>()) : "-";
-    md += fmt::format("| `{}` | {} | {:.4g} {} | {} |\n", r.value("name", ""), r.value("label", ""), t, unit, err);
+    std::string other;
+    for (auto it = r.begin(); it != r.end(); ++it)
+      if (!standard.count(it.key()) && it->is_number())
+        other += fmt::format("{}{} = {:.4g}", other.empty() ? "" : ", ", it.key(), it->get<double>());
+    md += fmt::format("| `{}` | {} | {:.4g} {} | {} | {} |\n", r.value("name", ""), escape(r.value("label", "")), t, unit,
+                      err, other);
   }
   return md + "\n";
 }
