@@ -142,7 +142,8 @@ std::string speed_section(const fs::path& bench_json) {
                    fmt::format("machine: {} x {} MHz CPU, {}.\n", b["context"].value("num_cpus", 0),
                                b["context"].value("mhz_per_cpu", 0), b["context"].value("host_name", "")) +
                    "Error is measured against the tightest reference of each model (the benchmark's `rel_error` "
-                   "counter; `-` where the row is a reference itself).\n\n"
+                   "counter; `-` where the row is a reference itself). Debian's libbenchmark says it was built as "
+                   "DEBUG: that is the benchmark library itself, not the code under test.\n\n"
                    "| benchmark | what | CPU time per evaluation | relative error | other counters |\n|---|---|---|---|---|\n";
   static const std::set<std::string> standard = {
       "name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions", "repetition_index",
@@ -263,7 +264,7 @@ int reproduce(const ReproduceOptions& options) {
     if (opt.verbose) std::cerr << "benchmarks ... " << std::flush;
     const fs::path tmp = opt.out_dir / "benchmarks.json.tmp";
     const std::string cmd = "'" + opt.benchmark_exe.string() + "' --benchmark_min_time=0.05 --benchmark_out_format=json"
-                            " --benchmark_out='" + tmp.string() + "' > /dev/null";
+                            " --benchmark_out='" + tmp.string() + "' > /dev/null 2>&1";
     if (std::system(cmd.c_str()) == 0) fs::rename(tmp, opt.out_dir / "benchmarks.json");
     if (opt.verbose) std::cerr << "done\n";
   }
