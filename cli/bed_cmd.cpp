@@ -139,7 +139,9 @@ void run_bed(const BedOptions& o, const std::vector<std::string>& given) {
   r["particle_steps_per_second"] = wall > 0 ? (r["particle_steps"].get<double>() - first_particle_steps) / wall : 0.0;
   r["series_csv"] = (out / "bed_series.csv").string();
   r["inputs"] = wp::validation::to_json(in);
-  if (!o.result_file.empty()) wp::core::write_file_atomic(o.result_file, r.dump(1) + "\n");
+  // The job-cache record of validation/jobs.hpp, so bed-matrix --merge finds cluster runs.
+  if (!o.result_file.empty())
+    wp::core::write_file_atomic(o.result_file, nlohmann::json{{"inputs", r["inputs"]}, {"result", r}}.dump(1) + "\n");
   wp::cli::print_result(r, o.json);
 }
 
@@ -160,7 +162,7 @@ void add_bed(CLI::App& app) {
   sub->add_option("--checkpoint-every", o->checkpoint_every, "Simulated seconds between checkpoints")->capture_default_str();
   sub->add_option("--resume", o->resume, "Continue from this restart file (same options as the run that wrote it)");
   sub->add_option("--out", o->out, "Folder for the time series and snapshots")->capture_default_str();
-  sub->add_option("--result-file", o->result_file, "Also write the JSON result to this file (atomically)");
+  sub->add_option("--result-file", o->result_file, "Also write {inputs, result} to this file (atomically; the bed-matrix cache format)");
   sub->add_flag("--json", o->json, "Print JSON");
   sub->callback([o, sub] {
     std::vector<std::string> given;
