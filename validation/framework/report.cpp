@@ -54,7 +54,8 @@ json figure_to_json(const Figure& f, const fs::path& dir) {
           {"logx", f.logx}, {"logy", f.logy}, {"series", series}};
 }
 
-json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& figures) {
+json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, const std::string& commit, json& figures,
+             std::vector<std::string>& input_errors) {
   const fs::path dir = opt.out_dir / "scenes" / scene.info.id;
   fs::create_directories(dir);
   SceneContext ctx(scene.info, dir, opt.data_dir, opt.full);
@@ -62,6 +63,9 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& fi
   std::string error;
   try {
     scene.run(ctx);
+  } catch (const core::InputError& e) {  // a broken data file: the user can fix it, exit 2 at the end
+    error = e.what();
+    input_errors.push_back(scene.info.id + ": " + error);
   } catch (const std::exception& e) {
     error = e.what();
   }
@@ -71,7 +75,7 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& fi
   if (checks.empty()) checks.push_back({"scene has checks", "at least one check", "none", "statement", "", false});
   json v = {{"scene", scene.info.id}, {"title", scene.info.title}, {"thesis_ref", scene.info.thesis_ref},
             {"status", scene_status(checks)}, {"checks", json::array()}, {"runtime_s", runtime},
-            {"full", opt.full}, {"thesis_states", ctx.thesis_text()}, {"we_got", ctx.got_text()},
+            {"full", opt.full}, {"commit", commit}, {"thesis_states", ctx.thesis_text()}, {"we_got", ctx.got_text()},
             {"figures", json::array()}};
   for (const auto& c : checks) v["checks"].push_back(check_to_json(c));
   for (const auto& f : ctx.figures()) {
@@ -82,18 +86,38 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, json& fi
   return v;
 }
 
+// With --resume: a scene whose verdict was written by this commit in this mode is not run again.
+bool already_done(const ReproduceOptions& opt, const std::string& id, const std::string& commit) {
+  std::ifstream in(opt.out_dir / "scenes" / id / "verdict.json");
+  if (!in) return false;
+  try {
+    json v;
+    in >> v;
+    return v.value("commit", "") == commit && v.value("full", !opt.full) == opt.full &&
+           commit.find("uncommitted") == std::string::npos;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 void draw_figures(const json& figures, const fs::path& out_dir) {
   if (figures.empty()) return;
   const fs::path spec = out_dir / "figures.tmp.json";
   core::write_file_atomic(spec, figures.dump());
-  const std::string cmd = "python3 '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec.string() + "'";
+  const std::string cmd = std::string(WP_PYTHON) + " '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec.string() + "'";
   if (std::system(cmd.c_str()) != 0) std::cerr << "warning: plotting failed (" << cmd << ")\n";
   fs::remove(spec);
 }
 
+// Markdown table cells: a '|' would end the cell.
+std::string escape(std::string s) {
+  for (std::size_t i = s.find('|'); i != std::string::npos; i = s.find('|', i + 2)) s.replace(i, 1, "\\|");
+  return s;
+}
+
 std::string cell(const json& j) {
   if (j.is_null()) return "-";
-  if (j.is_string()) return j.get<std::string>();
+  if (j.is_string()) return escape(j.get<std::string>());
   if (j.is_number_float()) return fmt::format("{:.6g}", j.get<double>());
   if (j.is_object() && j.contains("atol"))
     return fmt::format("atol {:.3g}, rtol {:.3g}", j["atol"].get<double>(), j["rtol"].get<double>());
@@ -118,9 +142,9 @@ std::string speed_section(const fs::path& bench_json) {
                                b["context"].value("mhz_per_cpu", 0), b["context"].value("host_name", "")) +
                    "Error is measured against the tightest reference of each model (the benchmark's `rel_error` "
                    "counter; `-` where the row is a reference itself).\n\n"
-                   "| benchmark | what | time per evaluation | relative error |\n|---|---|---|---|\n";
+                   "| benchmark | what | CPU time per evaluation | relative error |\n|---|---|---|---|\n";
   for (const auto& r : b["benchmarks"]) {
-    const double t = r.value("real_time", 0.0);
+    const double t = r.value("cpu_time", 0.0);  // CPU time: the machine may be shared
     const std::string unit = r.value("time_unit", "ns");
     const std::string err = r.contains("rel_error") ? fmt::format("{:.2e}", r["rel_error"].get<double>()) : "-";
     md += fmt::format("| `{}` | {} | {:.4g} {} | {} |\n", r.value("name", ""), r.value("label", ""), t, unit, err);
@@ -174,10 +198,10 @@ void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene
     }
     md += "| check | expected | actual | tolerance | pass | reason |\n|---|---|---|---|---|---|\n";
     for (const auto& c : v["checks"])
-      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", c["name"].get<std::string>(), cell(c["expected"]),
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", escape(c["name"]), cell(c["expected"]),
                         cell(c["actual"]), cell(c["tolerance"]),
                         c["pass"].is_null() ? "no-data" : (c["pass"].get<bool>() ? "yes" : "**no**"),
-                        c["reason"].get<std::string>());
+                        escape(c["reason"]));
     md += "\n";
   }
   core::write_file_atomic(opt.out_dir / "REPORT.md", md);
@@ -210,11 +234,17 @@ int reproduce(const ReproduceOptions& options) {
   }
   if (opt.scene_ids.empty()) chosen = all;
   fs::create_directories(opt.out_dir);
+  const std::string commit = source_commit();
   json figures = json::array();
+  std::vector<std::string> input_errors;
   int failed = 0;
   for (const auto& s : chosen) {
+    if (opt.resume && already_done(opt, s.info.id, commit)) {
+      if (opt.verbose) std::cerr << "scene " << s.info.id << " ... done before (--resume)\n";
+      continue;
+    }
     if (opt.verbose) std::cerr << "scene " << s.info.id << " ... " << std::flush;
-    const json v = run_one(s, opt, figures);
+    const json v = run_one(s, opt, commit, figures, input_errors);
     failed += v["status"] == "fail";
     if (opt.verbose) std::cerr << v["status"].get<std::string>() << fmt::format(" ({:.2f} s)\n", v["runtime_s"].get<double>());
   }
@@ -228,6 +258,11 @@ int reproduce(const ReproduceOptions& options) {
     if (opt.verbose) std::cerr << "done\n";
   }
   write_report(opt, all);
+  if (!input_errors.empty()) {
+    std::string msg = "bad input data:";
+    for (const auto& e : input_errors) msg += "\n  " + e;
+    throw core::InputError(msg);
+  }
   return failed;
 }
 
