@@ -34,7 +34,7 @@ TEST(BedCoatings, MassBalanceIdentity) {
   auto p = thesis::coating("C1", 0.0);
   p.thickness = 1e-12;
   const Coating thin(p);
-  EXPECT_NEAR(thin.wet_density(), 2700.0, 1e-6);
+  EXPECT_NEAR(thin.wet_density(), 2700.0, 1e-5);  // r_w^3 - r_d^3 at h = 1e-12 m: cancellation ~1e-9 relative
   EXPECT_LT(thin.moisture_content(), 1e-8);
 }
 
@@ -57,7 +57,7 @@ TEST(BedCoatings, BadInput) {
   try {
     thesis::coating("C9", 0.0);
   } catch (const wp::core::ParameterError& e) {
-    EXPECT_STREQ(e.what(), "coating = C9 is outside C1, C2, C3, C4 or C5");
+    EXPECT_STREQ(e.what(), "coating = C9 is outside the allowed range C1, C2, C3, C4 or C5");
   }
   EXPECT_THROW(Coating(thesis::coating("C1", -0.001)), wp::core::ParameterError);
 }
@@ -65,13 +65,13 @@ TEST(BedCoatings, BadInput) {
 TEST(BedCoatings, CliBadInput) {
   auto r = wp::test::run_cli("bed --coating C7 --time 0.01 --average-from 0");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("error: coating = C7 is outside C1, C2, C3, C4 or C5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error: coating = C7 is outside the allowed range C1, C2, C3, C4 or C5"), std::string::npos) << r.out;
   r = wp::test::run_cli("bed --viscosity -0.01 --time 0.01 --average-from 0");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("error: viscosity = -0.01 is outside [0, inf)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error: viscosity = -0.01 is outside the allowed range [0, inf)"), std::string::npos) << r.out;
   r = wp::test::run_cli("bed --time 2");  // averaging from 5 s in a 2 s run
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("error: average_from = 5 is outside [0, 2)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error: average_from = 5 is outside the allowed range [0, 2)"), std::string::npos) << r.out;
   r = wp::test::run_cli("bed-matrix --coatings C1,C8 --time 0.01 --average-from 0");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("error: coating = C8 is outside"), std::string::npos) << r.out;

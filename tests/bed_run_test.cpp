@@ -23,50 +23,58 @@ BedRun small_run(double time) {
   in.viscosity = 0.01;
   in.time = time;
   in.average_from = 0.0;
-  BedCase c = make_bed_case(in, wp::validation::start_positions(0, WP_SOURCE_DIR "/data"));
+  BedCase c = make_bed_case(in, wp::validation::start_positions(0, WP_DATA_DIR_FOR_TESTS));
   c.run.settle_steps = 50;
   return BedRun(c.dem, std::move(c.particles), c.gas, c.run);
 }
 
-// One sphere released in still, viscous gas (mu = 0.2 Pa s keeps Re < 1 and the relaxation time
-// at ~10 ms) must reach the slip at which Gidaspow's drag, buoyancy and weight balance:
-//   K(w) w = (m - rho_g V) g,  K = beta V / eps_s at its cell's voidage, w = u_g - v_p.
+// One sphere released in still gas (mu = 0.2 Pa s keeps Re < 1 and the relaxation time at
+// ~10 ms; the gas is hydrostatic and held still, one-way coupling) must reach the speed at which
+// Gidaspow's drag balances weight minus buoyancy: K(w) w = (m - rho_g V) g, K = beta V / eps_s
+// at its cell's voidage. (In the two-way coupled bed the particle's own drag reaction also sets
+// the gas of its cell moving, so the fall speed differs by a few per cent from this.)
 TEST(BedRun, SingleParticleReachesGidaspowTerminalVelocity) {
   const double r = 2e-3, rho = 2700.0;
-  DemParams dp;
-  Particles p = make_spheres({0.075}, {0.75}, r, rho);
   GasParams gp;
   gp.viscosity = 0.2;
   gp.jet_velocity = 0.0;
   gp.initial_velocity = 0.0;
-  RunParams rp;
-  rp.time = 0.2;
-  rp.average_from = 0.0;
-  rp.settle_steps = 0;
-  BedRun run(dp, std::move(p), gp, rp);
-  run.run_to_end();
-  const auto& q = run.dem().particles();
-  const auto c = static_cast<std::size_t>(run.coupling().cell_of()[0]);
-  const double w = run.gas().centre_v()[c] - q.vy[0];  // slip, > 0 while falling
+  gp.tolerance = 1e-12;
+  gp.max_iterations = 200;
+  Gas gas(gp);
+  const std::vector<double> still(static_cast<std::size_t>(gas.cells()), 1.0);
+  GasSources none{std::vector<double>(still.size(), 0.0), std::vector<double>(still.size(), 0.0),
+                  std::vector<double>(still.size(), 0.0)};
+  for (int n = 0; n < 3; ++n) gas.step(still, none);  // hydrostatic
+  Dem dem(DemParams{}, make_spheres({0.075}, {0.75}, r, rho));
+  Coupling coupling(gp, dem.particles().radius);
+  const double dt = dem.stable_time_step();
+  for (double t = 0.0; t < 0.15; t += dt) {
+    coupling.update(gas, dem.particles());
+    dem.step(dt);
+  }
+  const auto& q = dem.particles();
+  const auto c = static_cast<std::size_t>(coupling.cell_of()[0]);
   const double V = 4.0 / 3.0 * wp::core::pi * r * r * r, m = rho * V;
-  const double eps = run.coupling().voidage()[c];
-  // Solve K(w) w = (m - rho_g V) g by bisection (K grows with w).
+  const double eps = coupling.voidage()[c];
+  EXPECT_GT(eps, 0.8);  // Wen-Yu branch
+  // Solve K(w) w = (m - rho_g V) g by bisection (K w grows with w).
   double lo = 0.0, hi = 1.0;
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
     const double f = gidaspow_beta_over_eps_s(eps, mid, 2 * r, gp.density, gp.viscosity) * V * mid - (m - gp.density * V) * 9.81;
     (f > 0 ? hi : lo) = mid;
   }
-  EXPECT_GT(eps, 0.8);  // Wen-Yu branch
-  EXPECT_NEAR(w, 0.5 * (lo + hi), 2e-3 * 0.5 * (lo + hi));
-  EXPECT_NEAR(q.vx[0], 0.0, 1e-12);  // symmetric: no sideways drift
+  const double wt = 0.5 * (lo + hi);
+  EXPECT_NEAR(-q.vy[0], wt, 1e-6 * wt);  // 15 relaxation times: the transient is below e^-15
+  EXPECT_NEAR(q.vx[0], 0.0, 1e-12);      // symmetric: no sideways drift
 }
 
 TEST(BedRun, SameInputsSameBits) {
   BedRun a = small_run(0.01), b = small_run(0.01);
   a.run_to_end();
   b.run_to_end();
-  EXPECT_EQ(a.checkpoint(), b.checkpoint());
+  EXPECT_TRUE(a.checkpoint() == b.checkpoint());
   EXPECT_EQ(a.result().mean_bed_height, b.result().mean_bed_height);
   EXPECT_GT(a.result().impacts, 0);
 }
@@ -81,7 +89,7 @@ TEST(BedRun, ResumeGivesTheUninterruptedBits) {
   second.restore(ck);
   EXPECT_EQ(second.fluid_step(), 13);
   second.run_to_end();
-  EXPECT_EQ(second.checkpoint(), whole.checkpoint());
+  EXPECT_TRUE(second.checkpoint() == whole.checkpoint());
   const BedResult a = whole.result(), b = second.result();
   EXPECT_EQ(a.mean_bed_height, b.mean_bed_height);
   EXPECT_EQ(a.mean_wet_restitution, b.mean_wet_restitution);

@@ -134,7 +134,13 @@ std::string BedRun::checkpoint() const {
   put(out, gas_iterations_);
   put(out, unconverged_);
   put(out, static_cast<std::uint64_t>(series_.size()));
-  out.write(reinterpret_cast<const char*>(series_.data()), static_cast<std::streamsize>(series_.size() * sizeof(SeriesPoint)));
+  for (const SeriesPoint& s : series_) {  // field by field: no padding bytes in the file
+    put(out, s.time);
+    put(out, s.mean_height);
+    put(out, s.kinetic_energy);
+    put(out, s.pressure_drop);
+    put(out, s.gas_iterations);
+  }
   gas_.save(out);
   dem_.save(out);
   return out.str();
@@ -169,8 +175,13 @@ void BedRun::restore(const std::string& data) {
   get(in, ns);
   if (ns > static_cast<std::uint64_t>(total_steps_) + 1) throw core::InputError("bed checkpoint: corrupt time series");
   series_.resize(ns);
-  in.read(reinterpret_cast<char*>(series_.data()), static_cast<std::streamsize>(ns * sizeof(SeriesPoint)));
-  if (!in) throw core::InputError("bed checkpoint: truncated");
+  for (SeriesPoint& s : series_) {
+    get(in, s.time);
+    get(in, s.mean_height);
+    get(in, s.kinetic_energy);
+    get(in, s.pressure_drop);
+    get(in, s.gas_iterations);
+  }
   gas_.load(in);
   dem_.load(in);
 }

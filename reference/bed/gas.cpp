@@ -208,9 +208,6 @@ GasStepInfo Gas::step(const std::vector<double>& eps_g, const GasSources& src) {
     return j == ny ? 1.0 : E(i, j);
   };
 
-  // Inflow scale of the continuity residual: the jet plus the voidage change.
-  double inflow_scale = 0.0;
-  for (int i = 0; i < nx; ++i) inflow_scale += rho * std::abs(vin_[static_cast<std::size_t>(i)]) * dx;
 
   GasStepInfo info;
   for (int it = 1; it <= p_.max_iterations; ++it) {
@@ -289,14 +286,14 @@ GasStepInfo Gas::step(const std::vector<double>& eps_g, const GasSources& src) {
       for (int i = 0; i < nx; ++i) V(i, j) = s.xv[static_cast<std::size_t>(i + nx * (j - 1))];
 
     // ---- pressure correction: sum_f rho eps_up d A (p'_P - p'_nb) = -(mass imbalance) ----
-    double res = 0.0, scale = inflow_scale;
+    double res = 0.0, scale = 0.0;
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const double me = rho * eps_up_u(i + 1, j) * U(i + 1, j) * dy, mw = rho * eps_up_u(i, j) * U(i, j) * dy;
         const double mn = rho * eps_up_v(i, j + 1) * V(i, j + 1) * dx, ms = rho * eps_up_v(i, j) * V(i, j) * dx;
         const double accum = rho * (E(i, j) - Eo(i, j)) * vol / dt;
         const double r = accum + me - mw + mn - ms;
-        scale += std::abs(accum);
+        scale += std::abs(accum) + std::abs(me) + std::abs(mw) + std::abs(mn) + std::abs(ms);
         res += std::abs(r);
         const double cE = i + 1 < nx ? rho * eps_up_u(i + 1, j) * s.du[static_cast<std::size_t>(i + 1 + (nx + 1) * j)] * dy : 0.0;
         const double cW = i > 0 ? rho * eps_up_u(i, j) * s.du[static_cast<std::size_t>(i + (nx + 1) * j)] * dy : 0.0;

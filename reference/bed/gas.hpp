@@ -42,7 +42,7 @@ struct GasParams {
   double initial_velocity = 2.8;   // initial vertical gas velocity everywhere, m/s
   double relax_pressure = 0.8;     // SIMPLE under-relaxation of P
   double relax_velocity = 0.5;     // and of U, V
-  double tolerance = 1e-3;         // normalized continuity residual
+  double tolerance = 1e-3;         // continuity residual sum|r| / sum of |flux terms| (MFIX's normalization)
   int max_iterations = 50;         // SIMPLE iterations per step
 };
 
@@ -54,7 +54,7 @@ struct GasSources {
 
 struct GasStepInfo {
   int iterations = 0;
-  double residual = 0.0;  // normalized continuity residual of the last momentum prediction
+  double residual = 0.0;  // sum |mass imbalance| / sum |flux terms| of the last momentum prediction
   bool converged = false;
 };
 
