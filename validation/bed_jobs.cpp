@@ -1,6 +1,7 @@
 #include "bed_jobs.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "framework/csv.hpp"
@@ -61,9 +62,31 @@ nlohmann::json run_bed_job(const nlohmann::json& inputs, const std::filesystem::
   bed::BedCase c = bed::make_bed_case(in, start_positions(in.seed, data_root));
   const auto t0 = std::chrono::steady_clock::now();
   bed::BedRun run(c.dem, std::move(c.particles), c.gas, c.run);
-  run.run_to_end();
+  // Optional "snapshots": [t, ...]: particle positions at those times go into the result.
+  std::vector<double> snaps = inputs.value("snapshots", std::vector<double>{});
+  std::sort(snaps.begin(), snaps.end());
+  nlohmann::json shots = nlohmann::json::array();
+  std::size_t next = 0;
+  const double half = 0.5 * c.gas.dt;
+  while (true) {
+    for (; next < snaps.size() && run.time() >= snaps[next] - half; ++next)
+      shots.push_back({{"time", run.time()}, {"x", run.dem().particles().x}, {"y", run.dem().particles().y}});
+    if (run.done()) break;
+    run.advance();
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return bed_result_json(run, wall);
+  nlohmann::json r = bed_result_json(run, wall);
+  if (!snaps.empty()) {
+    r["snapshots"] = shots;
+    std::vector<double> t, h, dp;
+    for (const auto& s : run.series()) {
+      t.push_back(s.time);
+      h.push_back(s.mean_height);
+      dp.push_back(s.pressure_drop);
+    }
+    r["series"] = {{"t", t}, {"mean_height", h}, {"pressure_drop", dp}};
+  }
+  return r;
 }
 
 }  // namespace wp::validation

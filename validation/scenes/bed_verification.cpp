@@ -1,0 +1,93 @@
+// Verification scenes of the coupled bed: the fluidization curve (the pressure drop of a
+// fluidized bed carries its weight) and the dry MFIX tutorial case (e = 0.9).
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "bed_scenes.hpp"
+#include "core/constants.hpp"
+#include "framework/scene.hpp"
+
+namespace wp::validation {
+namespace {
+
+// Gas through the whole bottom at superficial U (dry 4 mm particles). Below minimum
+// fluidization the floor carries part of the bed; above it the gas carries all of it, so the
+// time-averaged pressure at the bottom row equals the bed weight per area plus the gas head.
+void settled_pressure(SceneContext& ctx) {
+  const BedSceneMode mode = bed_scene_mode(ctx.full());
+  const std::vector<double> u{1.5, 4.0, 5.0};
+  std::vector<bed::BedInputs> cases;
+  for (double v : u) {
+    bed::BedInputs in;
+    in.dry = true;
+    in.uniform_inlet = true;
+    in.jet_velocity = v;
+    cases.push_back(in);
+  }
+  const auto r = run_bed_cases(cases, ctx);
+  const double m = 4.0 / 3.0 * core::pi * std::pow(2e-3, 3) * 2700.0;
+  const double weight = 2400 * m * 9.81 / (0.15 * 0.004);       // Pa
+  const double head = 1.205 * 9.81 * (0.9 - 0.01);                // gas above the bottom-row centre, Pa
+  Column uc{"U (m/s)", u}, dp{"dP (Pa)", {}}, w{"weight/area + gas head (Pa)", {}};
+  for (const auto& x : r) {
+    dp.values.push_back(json_number(x.at("mean_pressure_drop")));
+    w.values.push_back(weight + head);
+  }
+  ctx.write_csv("fluidization.csv", {uc, dp, w});
+  ctx.figure({"bed-settled-pressure.png", "Pressure drop vs superficial velocity (uniform inlet, dry bed)", "U (m/s)",
+              "time-averaged pressure at the bottom row (Pa)", false, false,
+              {{"coupled bed", "fluidization.csv", "U (m/s)", "dP (Pa)", "points"},
+               {"bed weight / area + gas head", "fluidization.csv", "U (m/s)", "weight/area + gas head (Pa)", "dashed"}}});
+  ctx.thesis_states("(verification, not a thesis figure) a fluidized bed's pressure drop equals its weight per unit "
+                    "area; below minimum fluidization it is smaller (the distributor/floor carries the rest)");
+  const std::string why = ctx.full() ? "time average of a bubbling bed over 15 s" : "fast mode: time average over 0.6 s of a bubbling bed";
+  for (std::size_t k = 1; k < u.size(); ++k)
+    ctx.check_close(fmt::format("fluidized at U = {} m/s: dP = weight/area + gas head (Pa)", u[k]), weight + head,
+                    dp.values[k], {0.0, 0.05},
+                    "5 %: the momentum balance is exact on average, the rest is the fluctuation of a short " + why +
+                        " and the part the walls carry by friction");
+  ctx.check_true("packed at U = 1.5 m/s: dP below the weight", "< weight/area", dp.values[0], dp.values[0] < weight,
+                 "Ergun/Gidaspow minimum fluidization of this slab (eps_g 0.4, d 4 mm) is about 2.7 m/s superficial");
+  ctx.we_got(fmt::format("{}. Time-averaged dP = {:.0f} / {:.0f} / {:.0f} Pa at U = 1.5 / 4 / 5 m/s; weight per area "
+                         "{:.0f} Pa plus gas head {:.1f} Pa. The gas solver's momentum balance with the drag reaction "
+                         "is also tested exactly (tests/bed_gas_solver_test.cpp, fixed bed).",
+                         mode.text, dp.values[0], dp.values[1], dp.values[2], weight, head));
+}
+
+void mfix_tutorial(SceneContext& ctx) {
+  const BedSceneMode mode = bed_scene_mode(ctx.full());
+  const auto r = run_bed_cases({bed::thesis::mfix_tutorial()}, ctx).front();
+  const auto& s = r.at("series");
+  ctx.write_csv("series.csv", {{"t (s)", s.at("t").get<std::vector<double>>()},
+                               {"H (m)", s.at("mean_height").get<std::vector<double>>()},
+                               {"dP (Pa)", s.at("pressure_drop").get<std::vector<double>>()}});
+  ctx.figure({"bed-mfix-tutorial.png", "MFIX tutorial bed (dry, e = 0.9, jet 42 m/s): mean particle height", "t (s)",
+              "H (m)", false, false, {{"H(t) (5-16)", "series.csv", "t (s)", "H (m)", "line"}}});
+  const auto& last = r.at("snapshots").back();
+  ctx.write_csv("final.csv", {{"x (m)", last.at("x").get<std::vector<double>>()}, {"y (m)", last.at("y").get<std::vector<double>>()}});
+  ctx.figure({"bed-mfix-tutorial-final.png", fmt::format("MFIX tutorial bed at t = {:.2f} s", last.at("time").get<double>()),
+              "x (m)", "y (m)", false, false, {{"", "final.csv", "x (m)", "y (m)", "points"}}});
+  const double e = json_number(r.at("mean_wet_restitution"));
+  ctx.thesis_states("(verification) MFIX-DEM's tutorial fluid_bed_dem_2d: the thesis's bed with dry particles, "
+                    "restitution 0.9 between particles, 1.0 at the walls");
+  ctx.check_close("mean restitution over impacts = e", 0.9, e, {1e-12, 0.0}, "dry: every particle-particle contact has e");
+  ctx.no_data("MFIX's time-averaged bed height and collision statistics for this case", "MFIX 21.3.2 run of the same case",
+              "no MFIX output is stored in data/; the case files are (data/bed-mfix-tutorial/mfix-fluid-bed-2d.md), so "
+              "the comparison can be made by running MFIX");
+  ctx.we_got(fmt::format("{}. Mean particle height {:.1f} mm, mean collision velocity {:.3f} m/s over {} impacts, "
+                         "time-averaged dP {:.0f} Pa (the jet bed rests partly on the floor, so below the weight per "
+                         "area), {:.2g} particle-steps/s in this run.",
+                         mode.text, 1e3 * json_number(r.at("mean_bed_height")), json_number(r.at("mean_collision_velocity")),
+                         r.at("impacts").get<long>(), json_number(r.at("mean_pressure_drop")),
+                         json_number(r.at("particle_steps_per_second"))));
+}
+
+WP_REGISTER_SCENE(SceneInfo({"bed-settled-pressure", "Fluidization curve: pressure drop vs superficial velocity",
+                             "verification, 5.2.1"}),
+                  settled_pressure);
+WP_REGISTER_SCENE(SceneInfo({"bed-mfix-tutorial", "The dry MFIX-DEM tutorial bed (e = 0.9)", "verification, Table 5-2"}),
+                  mfix_tutorial);
+
+}  // namespace
+}  // namespace wp::validation
