@@ -71,7 +71,8 @@ void mfix_tutorial(SceneContext& ctx) {
   const double e = json_number(r.at("mean_wet_restitution"));
   ctx.thesis_states("(verification) MFIX-DEM's tutorial fluid_bed_dem_2d: the thesis's bed with dry particles, "
                     "restitution 0.9 between particles, 1.0 at the walls");
-  ctx.check_close("mean restitution over impacts = e", 0.9, e, {1e-12, 0.0}, "dry: every particle-particle contact has e");
+  ctx.check_close("mean restitution over impacts = e", 0.9, e, {0.0, 1e-9},
+                  "dry: every particle-particle contact has e; rtol 1e-9 covers the round-off of summing ~1e5..1e7 values");
   ctx.no_data("MFIX's time-averaged bed height and collision statistics for this case", "MFIX 21.3.2 run of the same case",
               "no MFIX output is stored in data/; the case files are (data/bed-mfix-tutorial/mfix-fluid-bed-2d.md), so "
               "the comparison can be made by running MFIX");
