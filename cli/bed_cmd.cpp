@@ -24,7 +24,7 @@ extern "C" void on_signal(int) { stop_requested = 1; }  // only sets the flag; t
 
 struct BedOptions {
   std::string coating = "C3";
-  double film = 0.0, viscosity = 0.0, jet = 42.0, time = 20.0, average_from = 5.0, checkpoint_every = 1.0;
+  double film = 0.0, gas_tolerance = 1e-3, viscosity = 0.0, jet = 42.0, time = 20.0, average_from = 5.0, checkpoint_every = 1.0;
   bool dry = false, json = false;
   std::uint64_t seed = 0;
   std::vector<double> snapshots;
@@ -83,6 +83,7 @@ void run_bed(const BedOptions& o, const std::vector<std::string>& given) {
   wp::core::require_positive("checkpoint_every", o.checkpoint_every);
   for (double t : o.snapshots) wp::core::require_range("snapshots", t, 0.0, o.time);
   wp::bed::BedCase c = wp::bed::make_bed_case(in, wp::validation::start_positions(in.seed, WP_DATA_DIR));
+  c.gas.tolerance = o.gas_tolerance;
   wp::bed::BedRun run(c.dem, std::move(c.particles), c.gas, c.run);
   if (!o.resume.empty()) run.restore(read_file(o.resume));
 
@@ -139,6 +140,7 @@ void run_bed(const BedOptions& o, const std::vector<std::string>& given) {
   r["particle_steps_per_second"] = wall > 0 ? (r["particle_steps"].get<double>() - first_particle_steps) / wall : 0.0;
   r["series_csv"] = (out / "bed_series.csv").string();
   r["inputs"] = wp::validation::to_json(in);
+  if (has("--gas-tolerance")) r["inputs"]["gas_tolerance"] = o.gas_tolerance;
   // The job-cache record of validation/jobs.hpp, so bed-matrix --merge finds cluster runs.
   if (!o.result_file.empty())
     wp::core::write_file_atomic(o.result_file, nlohmann::json{{"inputs", r["inputs"]}, {"result", r}}.dump(1) + "\n");
@@ -154,6 +156,8 @@ void add_bed(CLI::App& app) {
   sub->add_option("--jet-velocity", o->jet, "Jet inlet velocity (m/s)")->capture_default_str();
   sub->add_option("--time", o->time, "Simulated time with gas (s)")->capture_default_str();
   sub->add_option("--average-from", o->average_from, "Start of the averaging window (s)")->capture_default_str();
+  sub->add_option("--gas-tolerance", o->gas_tolerance, "SIMPLE continuity residual per fluid step (MFIX: 1e-3)")
+      ->capture_default_str();
   sub->add_flag("--dry", o->dry, "Dry particles (r 2 mm, rho 2700, e 0.95), no coating");
   sub->add_option("--seed", o->seed, "0: MFIX's start positions; N: the jittered lattice of seed N")->capture_default_str();
   sub->add_option("--snapshots", o->snapshots, "Times (s) of snapshots, comma separated")->delimiter(',');
