@@ -70,6 +70,9 @@ void write_series(const wp::bed::BedRun& run, const std::filesystem::path& file)
 }
 
 void run_bed(const BedOptions& o, const std::vector<std::string>& given) {
+  // First thing: a signal during the setup is acted on at the first fluid step.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   auto has = [&](const char* name) { return std::find(given.begin(), given.end(), name) != given.end(); };
   wp::bed::BedInputs in;
   in.coating = o.coating;
@@ -87,8 +90,6 @@ void run_bed(const BedOptions& o, const std::vector<std::string>& given) {
   wp::bed::BedRun run(c.dem, std::move(c.particles), c.gas, c.run);
   if (!o.resume.empty()) run.restore(read_file(o.resume));
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   const bool bar = isatty(STDERR_FILENO) != 0;
   const std::filesystem::path out(o.out);
   std::filesystem::create_directories(out);

@@ -63,7 +63,7 @@ void write_bed_snapshot(const bed::BedRun& run, const std::filesystem::path& dir
                                                                                          {"style", "points"}}})}}});
   const auto spec_file = dir / ("snapshot_" + tag + ".plot.json");
   core::write_file_atomic(spec_file, spec.dump());
-  const std::string cmd = "python3 '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec_file.string() + "'";
+  const std::string cmd = std::string(WP_PYTHON) + " '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec_file.string() + "'";
   if (std::system(cmd.c_str()) != 0) std::cerr << "warning: plotting the snapshot failed (" << cmd << ")\n";
   std::filesystem::remove(spec_file);
 }

@@ -158,7 +158,7 @@ TEST(BedRun, MatrixRunsCachesAndWritesJobLists) {
 
 // The VTK files read back by VTK itself (Debian python3-vtk9), when it is installed.
 TEST(BedRun, VtkFilesReadBackWithVtk) {
-  if (std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3-vtk9 not installed";
+  if (std::system((std::string(WP_PYTHON) + " -c 'import vtk' > /dev/null 2>&1").c_str()) != 0) GTEST_SKIP() << "python3-vtk9 not installed";
   const auto dir = std::filesystem::temp_directory_path() / "wp_bed_vtk_test";
   std::filesystem::remove_all(dir);
   auto r = wp::test::run_cli("bed --time 0.002 --average-from 0 --vtk " + (dir / "vtk").string() + " --out " + dir.string());
@@ -173,7 +173,7 @@ TEST(BedRun, VtkFilesReadBackWithVtk) {
       "e = o.GetCellData().GetArray('voidage'); assert 0 < e.GetRange()[0] <= e.GetRange()[1] <= 1\n"
       "print('vtk ok')\n";
   std::ofstream(dir / "check.py") << py;
-  EXPECT_EQ(std::system(("/usr/bin/python3 " + (dir / "check.py").string()).c_str()), 0);
+  EXPECT_EQ(std::system((std::string(WP_PYTHON) + " " + (dir / "check.py").string()).c_str()), 0);
 }
 
 }  // namespace
