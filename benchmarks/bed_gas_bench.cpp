@@ -31,14 +31,17 @@ BedRun make_run(int widths, double time) {
 void BM_BedGasStep(benchmark::State& state) {
   BedRun run = make_run(1, 1.0);
   for (int k = 0; k < 20; ++k) run.advance();  // a bed with the jet in it
+  // The voidage of two consecutive fluid steps, alternated: each step sees a moving bed.
+  const std::vector<double> eps_a = run.coupling().voidage();
+  run.advance();
+  const std::vector<double> eps_b = run.coupling().voidage();
   Gas gas(run.gas().params());
-  const std::vector<double> eps = run.coupling().voidage();
-  GasSources src{std::vector<double>(eps.size(), 0.0), std::vector<double>(eps.size(), 0.0),
-                 std::vector<double>(eps.size(), 0.0)};
-  for (int k = 0; k < 20; ++k) gas.step(eps, src);
-  long iterations = 0;
-  for (auto _ : state) iterations += gas.step(eps, src).iterations;
-  state.SetLabel("one SIMPLE fluid step, 15 x 45 cells, frozen bed voidage");
+  GasSources src{std::vector<double>(eps_a.size(), 0.0), std::vector<double>(eps_a.size(), 0.0),
+                 std::vector<double>(eps_a.size(), 0.0)};
+  for (int k = 0; k < 20; ++k) gas.step(k % 2 ? eps_b : eps_a, src);
+  long iterations = 0, n = 0;
+  for (auto _ : state) iterations += gas.step(n++ % 2 ? eps_b : eps_a, src).iterations;
+  state.SetLabel("one SIMPLE fluid step, 15 x 45 cells, bed voidage alternating between two steps");
   state.counters["simple_iterations"] = static_cast<double>(iterations) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_BedGasStep)->Unit(benchmark::kMicrosecond);
