@@ -25,7 +25,7 @@ extern "C" void on_signal(int) { stop_requested = 1; }  // only sets the flag; t
 struct BedOptions {
   std::string coating = "C3";
   double film = 0.0, gas_tolerance = 1e-3, viscosity = 0.0, jet = 42.0, time = 20.0, average_from = 5.0, checkpoint_every = 1.0;
-  bool dry = false, json = false;
+  bool dry = false, json = false, uniform = false;
   std::uint64_t seed = 0;
   std::vector<double> snapshots;
   std::string vtk, checkpoint, resume, out = ".", result_file;
@@ -82,6 +82,7 @@ void run_bed(const BedOptions& o, const std::vector<std::string>& given) {
   in.time = o.time;
   in.average_from = o.average_from;
   in.dry = o.dry;
+  in.uniform_inlet = o.uniform;
   in.seed = o.seed;
   wp::core::require_positive("checkpoint_every", o.checkpoint_every);
   for (double t : o.snapshots) wp::core::require_range("snapshots", t, 0.0, o.time);
@@ -159,6 +160,7 @@ void add_bed(CLI::App& app) {
   sub->add_option("--average-from", o->average_from, "Start of the averaging window (s)")->capture_default_str();
   sub->add_option("--gas-tolerance", o->gas_tolerance, "SIMPLE continuity residual per fluid step (MFIX: 1e-3)")
       ->capture_default_str();
+  sub->add_flag("--uniform-inlet", o->uniform, "Gas through the whole bottom at --jet-velocity (fluidization tests)");
   sub->add_flag("--dry", o->dry, "Dry particles (r 2 mm, rho 2700, e 0.95), no coating");
   sub->add_option("--seed", o->seed, "0: MFIX's start positions; N: the jittered lattice of seed N")->capture_default_str();
   sub->add_option("--snapshots", o->snapshots, "Times (s) of snapshots, comma separated")->delimiter(',');

@@ -54,7 +54,8 @@ nlohmann::json bed_result_json(const bed::BedRun& run, double wall_seconds) {
           {"dem_substeps_per_fluid_step", run.substeps()},
           {"mean_gas_iterations", r.mean_gas_iterations},
           {"unconverged_gas_steps", r.unconverged_gas_steps},
-          {"mean_pressure_drop", num(r.mean_pressure_drop)}};
+          {"mean_pressure_drop", num(r.mean_pressure_drop)},
+          {"momentum_rate", num(r.momentum_rate)}};
 }
 
 nlohmann::json run_bed_job(const nlohmann::json& inputs, const std::filesystem::path& data_root) {

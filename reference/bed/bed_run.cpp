@@ -11,7 +11,7 @@
 namespace wp::bed {
 
 namespace {
-constexpr char magic[8] = {'W', 'P', 'B', 'E', 'D', '0', '0', '1'};
+constexpr char magic[8] = {'W', 'P', 'B', 'E', 'D', '0', '0', '2'};
 
 long steps_of(double t, double dt) { return std::lround(t / dt); }
 
@@ -67,7 +67,10 @@ void BedRun::advance() {
     for (int k = 0; k < run_.settle_steps; ++k) dem_.step(sub_dt_.front());
     settled_ = true;
   }
-  if (step_ == average_step_) dem_.reset_impact_stats();
+  if (step_ == average_step_) {
+    dem_.reset_impact_stats();
+    momentum_start_ = vertical_momentum();
+  }
   // One gas solve with the voidage and the drag reaction of the particles as they are now.
   coupling_.update(gas_, p, &sources_);
   const GasStepInfo info = gas_.step(coupling_.voidage(), sources_);
@@ -94,6 +97,13 @@ double BedRun::mean_height() const {
   return std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
 }
 
+double BedRun::vertical_momentum() const {
+  const Particles& p = dem_.particles();
+  double s = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) s += p.mass[k] * p.vy[k];
+  return s;
+}
+
 double BedRun::pressure_drop() const {
   const int nx = gas_.grid().nx;
   double s = 0.0;
@@ -106,6 +116,7 @@ BedResult BedRun::result() const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.mean_bed_height = samples_ > 0 ? sum_height_ / static_cast<double>(samples_) : nan;
   r.mean_pressure_drop = samples_ > 0 ? sum_dp_ / static_cast<double>(samples_) : nan;
+  r.momentum_rate = samples_ > 0 ? (vertical_momentum() - momentum_start_) / (static_cast<double>(samples_) * gas_.params().dt) : nan;
   const ImpactStats& s = dem_.impact_stats();
   r.impacts = s.impacts;
   r.mean_wet_restitution = s.impacts > 0 ? s.sum_restitution / static_cast<double>(s.impacts) : nan;
@@ -130,6 +141,7 @@ std::string BedRun::checkpoint() const {
   put(out, static_cast<char>(settled_));
   put(out, sum_height_);
   put(out, sum_dp_);
+  put(out, momentum_start_);
   put(out, samples_);
   put(out, gas_iterations_);
   put(out, unconverged_);
@@ -168,6 +180,7 @@ void BedRun::restore(const std::string& data) {
   settled_ = settled != 0;
   get(in, sum_height_);
   get(in, sum_dp_);
+  get(in, momentum_start_);
   get(in, samples_);
   get(in, gas_iterations_);
   get(in, unconverged_);

@@ -50,6 +50,9 @@ struct BedResult {
   double mean_gas_iterations = 0.0;
   long unconverged_gas_steps = 0;        // steps that hit max_iterations
   double mean_pressure_drop = 0.0;       // Pa, time average over the window
+  // Change of the particles' vertical momentum sum m v_y over the window divided by its length (N):
+  // the part of the time-averaged gas force that went into accelerating the bed, not carrying it.
+  double momentum_rate = 0.0;
 };
 
 class BedRun {
@@ -90,11 +93,12 @@ private:
   std::vector<double> sub_dt_;
   long step_ = 0, total_steps_ = 0, average_step_ = 0, series_every_ = 1;
   bool settled_ = false;
-  double sum_height_ = 0.0, sum_dp_ = 0.0;
+  double sum_height_ = 0.0, sum_dp_ = 0.0, momentum_start_ = 0.0;
   long samples_ = 0, gas_iterations_ = 0, unconverged_ = 0;
   std::vector<SeriesPoint> series_;
   double mean_height() const;
   double pressure_drop() const;
+  double vertical_momentum() const;
 };
 
 }  // namespace wp::bed
