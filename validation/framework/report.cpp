@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
@@ -141,13 +142,23 @@ std::string speed_section(const fs::path& bench_json) {
                    fmt::format("machine: {} x {} MHz CPU, {}.\n", b["context"].value("num_cpus", 0),
                                b["context"].value("mhz_per_cpu", 0), b["context"].value("host_name", "")) +
                    "Error is measured against the tightest reference of each model (the benchmark's `rel_error` "
-                   "counter; `-` where the row is a reference itself).\n\n"
-                   "| benchmark | what | CPU time per evaluation | relative error |\n|---|---|---|---|\n";
+                   "counter; `-` where the row is a reference itself). Debian's libbenchmark says it was built as "
+                   "DEBUG: that is the benchmark library itself, not the code under test.\n\n"
+                   "| benchmark | what | CPU time per evaluation | relative error | other counters |\n|---|---|---|---|---|\n";
+  static const std::set<std::string> standard = {
+      "name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions", "repetition_index",
+      "threads", "iterations", "real_time", "cpu_time", "time_unit", "label", "rel_error", "aggregate_name",
+      "aggregate_unit", "error_occurred", "error_message"};
   for (const auto& r : b["benchmarks"]) {
     const double t = r.value("cpu_time", 0.0);  // CPU time: the machine may be shared
     const std::string unit = r.value("time_unit", "ns");
     const std::string err = r.contains("rel_error") ? fmt::format("{:.2e}", r["rel_error"].get<double>()) : "-";
-    md += fmt::format("| `{}` | {} | {:.4g} {} | {} |\n", r.value("name", ""), r.value("label", ""), t, unit, err);
+    std::string other;
+    for (auto it = r.begin(); it != r.end(); ++it)
+      if (!standard.count(it.key()) && it->is_number())
+        other += fmt::format("{}{} = {:.4g}", other.empty() ? "" : ", ", it.key(), it->get<double>());
+    md += fmt::format("| `{}` | {} | {:.4g} {} | {} | {} |\n", r.value("name", ""), escape(r.value("label", "")), t, unit,
+                      err, other);
   }
   return md + "\n";
 }
@@ -253,7 +264,7 @@ int reproduce(const ReproduceOptions& options) {
     if (opt.verbose) std::cerr << "benchmarks ... " << std::flush;
     const fs::path tmp = opt.out_dir / "benchmarks.json.tmp";
     const std::string cmd = "'" + opt.benchmark_exe.string() + "' --benchmark_min_time=0.05 --benchmark_out_format=json"
-                            " --benchmark_out='" + tmp.string() + "' > /dev/null";
+                            " --benchmark_out='" + tmp.string() + "' > /dev/null 2>&1";
     if (std::system(cmd.c_str()) == 0) fs::rename(tmp, opt.out_dir / "benchmarks.json");
     if (opt.verbose) std::cerr << "done\n";
   }
