@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 BUILD_PACKAGES=(g++ make cmake git ca-certificates libeigen3-dev libgsl-dev libboost-dev libceres-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib)
-TEST_PACKAGES=(clang libclang-rt-14-dev)
+TEST_PACKAGES=(clang libclang-rt-14-dev python3-vtk9)
 JOBS=$(nproc)
 
 install_packages() {
