@@ -201,12 +201,6 @@ GasStepInfo Gas::step(const std::vector<double>& eps_g, const GasSources& src) {
   auto U = [&](int i, int j) -> double& { return u_[static_cast<std::size_t>(i + (nx + 1) * j)]; };
   auto V = [&](int i, int j) -> double& { return v_[static_cast<std::size_t>(i + nx * j)]; };
   auto Pp = [&](int i, int j) { return j >= ny ? 0.0 : pr_[static_cast<std::size_t>(i + nx * j)]; };
-  // Upwind voidage of the mass flux through a face (the inlet and the outlet ghost carry gas only).
-  auto eps_up_u = [&](int i, int j) { return U(i, j) >= 0.0 ? E(i - 1, j) : E(i, j); };
-  auto eps_up_v = [&](int i, int j) {
-    if (V(i, j) >= 0.0) return j == 0 ? 1.0 : E(i, j - 1);
-    return j == ny ? 1.0 : E(i, j);
-  };
 
 
   GasStepInfo info;
@@ -289,16 +283,16 @@ GasStepInfo Gas::step(const std::vector<double>& eps_g, const GasSources& src) {
     double res = 0.0, scale = 0.0;
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const double me = rho * eps_up_u(i + 1, j) * U(i + 1, j) * dy, mw = rho * eps_up_u(i, j) * U(i, j) * dy;
-        const double mn = rho * eps_up_v(i, j + 1) * V(i, j + 1) * dx, ms = rho * eps_up_v(i, j) * V(i, j) * dx;
+        const double me = rho * face_voidage_u(i + 1, j) * U(i + 1, j) * dy, mw = rho * face_voidage_u(i, j) * U(i, j) * dy;
+        const double mn = rho * face_voidage_v(i, j + 1) * V(i, j + 1) * dx, ms = rho * face_voidage_v(i, j) * V(i, j) * dx;
         const double accum = rho * (E(i, j) - Eo(i, j)) * vol / dt;
         const double r = accum + me - mw + mn - ms;
         scale += std::abs(accum) + std::abs(me) + std::abs(mw) + std::abs(mn) + std::abs(ms);
         res += std::abs(r);
-        const double cE = i + 1 < nx ? rho * eps_up_u(i + 1, j) * s.du[static_cast<std::size_t>(i + 1 + (nx + 1) * j)] * dy : 0.0;
-        const double cW = i > 0 ? rho * eps_up_u(i, j) * s.du[static_cast<std::size_t>(i + (nx + 1) * j)] * dy : 0.0;
-        const double cN = rho * eps_up_v(i, j + 1) * s.dv[static_cast<std::size_t>(i + nx * (j + 1))] * dx;  // top: p' = 0 above
-        const double cS = j > 0 ? rho * eps_up_v(i, j) * s.dv[static_cast<std::size_t>(i + nx * j)] * dx : 0.0;
+        const double cE = i + 1 < nx ? rho * face_voidage_u(i + 1, j) * s.du[static_cast<std::size_t>(i + 1 + (nx + 1) * j)] * dy : 0.0;
+        const double cW = i > 0 ? rho * face_voidage_u(i, j) * s.du[static_cast<std::size_t>(i + (nx + 1) * j)] * dy : 0.0;
+        const double cN = rho * face_voidage_v(i, j + 1) * s.dv[static_cast<std::size_t>(i + nx * (j + 1))] * dx;  // top: p' = 0 above
+        const double cS = j > 0 ? rho * face_voidage_v(i, j) * s.dv[static_cast<std::size_t>(i + nx * j)] * dx : 0.0;
         s.mp.set_row(static_cast<std::size_t>(i + nx * j), cE + cW + cN + cS, {0.0, cW, cE, cS, j + 1 < ny ? cN : 0.0}, -r);
       }
     info.iterations = it;
@@ -364,21 +358,27 @@ double Gas::outflow() const {
   return m;
 }
 
+double Gas::face_voidage_u(int i, int j) const {
+  const int nx = p_.grid.nx;
+  const int cell = u(i, j) >= 0.0 ? std::max(i - 1, 0) : std::min(i, nx - 1);
+  return eps_[static_cast<std::size_t>(cell + nx * j)];
+}
+
+double Gas::face_voidage_v(int i, int j) const {
+  const int nx = p_.grid.nx, ny = p_.grid.ny;
+  if (v(i, j) >= 0.0) return j == 0 ? 1.0 : eps_[static_cast<std::size_t>(i + nx * (j - 1))];
+  return j == ny ? 1.0 : eps_[static_cast<std::size_t>(i + nx * j)];
+}
+
 std::vector<double> Gas::continuity_residual() const {
   const int nx = p_.grid.nx, ny = p_.grid.ny;
   const double dx = p_.grid.dx(), dy = p_.grid.dy(), rho = p_.density;
-  auto E = [&](int i, int j) { return eps_[static_cast<std::size_t>(i + nx * j)]; };
-  auto eu = [&](int i, int j) { return u(i, j) >= 0.0 ? E(i - 1, j) : E(i, j); };
-  auto ev = [&](int i, int j) {
-    if (v(i, j) >= 0.0) return j == 0 ? 1.0 : E(i, j - 1);
-    return j == ny ? 1.0 : E(i, j);
-  };
   std::vector<double> r(static_cast<std::size_t>(nx * ny));
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const auto c = static_cast<std::size_t>(i + nx * j);
-      r[c] = rho * (eps_[c] - eps_old_[c]) * dx * dy / p_.dt + rho * (eu(i + 1, j) * u(i + 1, j) - eu(i, j) * u(i, j)) * dy +
-             rho * (ev(i, j + 1) * v(i, j + 1) - ev(i, j) * v(i, j)) * dx;
+      r[c] = rho * (eps_[c] - eps_old_[c]) * dx * dy / p_.dt + rho * (face_voidage_u(i + 1, j) * u(i + 1, j) - face_voidage_u(i, j) * u(i, j)) * dy +
+             rho * (face_voidage_v(i, j + 1) * v(i, j + 1) - face_voidage_v(i, j) * v(i, j)) * dx;
     }
   return r;
 }

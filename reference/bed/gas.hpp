@@ -95,6 +95,10 @@ public:
   void load(std::istream& in);
 
 private:
+  // Upwind voidage of the mass flux through u face (i, j) and v face (i, j); wall faces carry no
+  // flux (their upwind cell is clamped into the grid), the inlet and the outlet ghost carry gas only.
+  double face_voidage_u(int i, int j) const;
+  double face_voidage_v(int i, int j) const;
   struct Solver;
   GasParams p_;
   std::vector<double> u_, v_, pr_, eps_, eps_old_, vin_;
