@@ -14,5 +14,5 @@ for exe in build-fuzz/fuzz_*; do
   seeds=fuzz/seeds/$name
   [ -d "$seeds" ] && cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true
   echo "fuzzing $name for ${seconds}s"
-  "$exe" "$corpus" -max_total_time="$seconds" -max_len=4096 -print_final_stats=0 2>&1 | tail -n 3
+  "$exe" "$corpus" -max_total_time="$seconds" -print_final_stats=0 2>&1 | tail -n 3
 done
