@@ -14,7 +14,7 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 
 void run(SceneContext& ctx) {
-  const auto tj = linspace(5, 60, ctx.full() ? 56 : 12);
+  const auto tj = lin_space(5, 60, ctx.full() ? 56 : 12);
   Figure fs{"fig4-21.png", "Quasi-static rupture distance vs theta_j, theta_i = 30 deg (Fig. 4-21)", "theta_j (deg)", "S* = S_c / R", false, false, {}};
   Figure ft{"fig4-24.png", "Quasi-static liquid on particle j vs theta_j, theta_i = 30 deg (Fig. 4-24)", "theta_j (deg)", "TF_j = V_j / V", false, false, {}};
   std::string got;

@@ -11,7 +11,7 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 
 void run(SceneContext& ctx) {
-  const auto bo = linspace(0, 2, ctx.full() ? 41 : 11);
+  const auto bo = lin_space(0, 2, ctx.full() ? 41 : 11);
   Figure fig{"fig4-28.png", "Quasi-static TF of the particle gravity points away from (Fig. 4-28)", "Bo = rho g R^2 / sigma", "TF_i", false, false, {}};
   std::vector<Column> cols{{"Bo (-)", bo}};
   std::string got;

@@ -10,7 +10,7 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 
 void run(SceneContext& ctx) {
-  const auto V = linspace(0.01, 0.3, ctx.full() ? 59 : 15);
+  const auto V = lin_space(0.01, 0.3, ctx.full() ? 59 : 15);
   std::vector<Column> cols{{"V (-)", V}};
   std::vector<std::vector<double>> s(3);
   std::vector<double> exact0;

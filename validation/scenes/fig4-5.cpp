@@ -11,7 +11,7 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 
 void run(SceneContext& ctx) {
-  const auto V = linspace(0.01, 0.3, ctx.full() ? 59 : 12);
+  const auto V = lin_space(0.01, 0.3, ctx.full() ? 59 : 12);
   const double bond = 1.254;  // the Bond number of the thesis's Mazzone comparison (4.6.1)
   std::vector<double> par, ex, exg;
   for (double v : V) {

@@ -9,7 +9,7 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 
 void run(SceneContext& ctx) {
-  const auto theta = linspace(0, 50, ctx.full() ? 51 : 11);
+  const auto theta = lin_space(0, 50, ctx.full() ? 51 : 11);
   const std::vector<double> volumes{0.01, 0.05, 0.1, 0.2, 0.3};
   std::vector<Column> cols{{"theta (deg)", theta}};
   Figure fig{"fig4-6.png", "Rupture distance vs contact angle, simplified model (Fig. 4-6)", "theta (deg)", "S* = S_c / R", false, false, {}};

@@ -13,7 +13,7 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 
 void run(SceneContext& ctx) {
-  const auto V = linspace(0.01, 0.3, ctx.full() ? 59 : 12);
+  const auto V = lin_space(0.01, 0.3, ctx.full() ? 59 : 12);
   std::vector<std::string> failures;
   std::string got;
   for (double deg : {10.0, 30.0}) {

@@ -1,4 +1,5 @@
 #pragma once
+#include "framework/grid.hpp"
 // Small helpers shared by the Chapter 4 (rupture) scenes.
 #include <cmath>
 #include <string>
@@ -10,12 +11,6 @@
 #include "rupture/bridge.hpp"
 
 namespace wp::validation::rupture_scenes {
-
-inline std::vector<double> linspace(double a, double b, int n) {
-  std::vector<double> v;
-  for (int k = 0; k < n; ++k) v.push_back(a + (b - a) * k / (n - 1));
-  return v;
-}
 
 inline wp::rupture::BridgeParams angles(double V, double ti_deg, double tj_deg, double bond = 0.0) {
   auto p = wp::rupture::symmetric_bridge(V, core::deg_to_rad(ti_deg));
