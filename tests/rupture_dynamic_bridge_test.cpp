@@ -1,11 +1,12 @@
 // The dynamic (Navier-Stokes, Cahn-Hilliard) bridge on coarse grids: the cheap rungs of its
 // verification ladder (Laplace pressure of a static drop, a static bridge against the exact
 // Young-Laplace equilibrium), exact conservation on the stretching grid, determinism, a short
-// stretch to rupture, and the messages for bad input.
+// stretch to rupture, grid convergence at a fixed interface width, and the messages for bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -99,6 +100,23 @@ TEST(DynamicBridge, SymmetricBridgeRupturesLateAndSplitsEvenly) {
   EXPECT_GT(r.rupture_distance, qs);
   EXPECT_NEAR(r.transfer_fraction, 0.5, 0.01);
   EXPECT_LT(r.conserved_drift, 1e-8);
+}
+
+// Rung 6 (coarse): with the interface width held at eps = 0.05 R, S* converges monotonically on
+// three grids of ratio 1.5, at an observed order between the scheme's formal orders (1: first
+// order in time with dt ~ h^1.5; 2: second order in space).
+TEST(DynamicBridge, RuptureDistanceConvergesAtFixedInterfaceWidth) {
+  std::vector<double> s;
+  for (int n : {24, 36, 54}) {
+    FlowCase c = sphere_bridge(n, 1.0, 0.01);
+    c.grid.cahn = 0.05 / (c.grid.r_out / n);
+    s.push_back(stretch_to_rupture(c).rupture_distance);
+  }
+  const double q = (s[0] - s[1]) / (s[1] - s[2]);
+  ASSERT_GT(q, 1.0) << s[0] << " " << s[1] << " " << s[2];
+  const double order = std::log(q) / std::log(1.5);
+  EXPECT_GE(order, 1.0);
+  EXPECT_LE(order, 2.0);
 }
 
 TEST(DynamicBridge, BadInputNamesTheParameter) {

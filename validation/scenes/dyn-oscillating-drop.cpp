@@ -133,14 +133,14 @@ void run(SceneContext& ctx) {
                         pc(r->fit.omega / w - 1), r->fit.gamma / g, pc(r->drift), r->steps, r->wall);
   ctx.we_got(rows);
   ctx.we_got(fmt::format(
-      "The damping is mostly numerical at the solver's default time step (cfl = 0.25): {:.1f} x Lamb's rate on n = 32. Its "
-      "main source is the Cahn-Hilliard stabilization s (phi' - phi) / eps^2 (s = 2) in the chemical potential that drives the "
-      "capillary force: it acts as an interfacial drag of order s sigma dt / (We rho a eps^2), which at fixed cfl grows as the "
-      "grid is refined (dt ~ h^1.5, eps = h), hence n = 32 damps more than n = 24. (A copy of the solver with s = 0, outside "
-      "the repository, damped at 1.50 x on n = 24, cfl = 0.25, against 6.1 x with s = 2, and 1.02 x / 0.79 x at cfl 0.125 / "
-      "0.0625, extrapolating to 0.56 x at dt -> 0 as with s = 2.) With s = 2 the damping falls "
+      "At the solver's default time step (cfl = 0.25) the damping is {:.2f} x Lamb's rate on n = 32. The Cahn-Hilliard "
+      "step linearizes the double well only where it is convex (s = max(f'', 0) in s (phi' - phi) / eps^2). The constant "
+      "s = 2 used before acted as an interfacial drag of order s sigma dt / (We rho a eps^2), which at fixed cfl grows "
+      "under refinement (dt ~ h^1.5, eps = h): it gave 6.6 x on n = 32. The damping falls "
       "at first order with the time step (observed order {:.2f} from cfl {} / {} / {} on n = 24), and its extrapolation "
-      "to dt -> 0 is {:.2f} x Lamb's rate: below it, for reasons not found yet. "
+      "to dt -> 0 is {:.2f} x Lamb's rate: below it, for reasons not found yet. (Probed outside the repository on n = 24, "
+      "cfl = 0.25, with the double well fully linearized, s = f'', which leaves no drag: 0.16 x with the force "
+      "mu_c grad phi and 0.16 x with its potential form -phi grad mu_c, so the force's discretization is not the cause.) "
       "The frequency extrapolated to dt -> 0 is {} off Rayleigh's: "
       "the lower surface tension of the unrelaxed eps = dr profile (rung 1: about -8 % in the Laplace jump, -4 % in omega) and "
       "the finite amplitude lower it. The sharp volume drifts by {} over the run on n = 32 (mobility l_d^2 / Ca = 4e-4 at "

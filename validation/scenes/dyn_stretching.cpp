@@ -1,10 +1,12 @@
 // Ladder rungs 5 and 6 of the dynamic bridge solver. Rung 5: slow stretching, S* and the liquid
 // split against the exact quasi-static values as Ca falls (equal angles 30/30 and unequal 30/50,
 // V = 0.1, water at R = 1 mm: We = Ca^2 / Oh^2). Rung 6: a grid study in the style of Table 4-3
-// (grid ratio 1.5) with the observed order and a Richardson estimate, and the cost of each grid.
+// (grid ratio 1.5) with the observed order and a Richardson estimate, and the cost of each grid, at
+// a fixed interface width and with the width falling with the grid.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "framework/scene.hpp"
 #include "rupture/dynamic/dynamic_bridge.hpp"
@@ -23,10 +25,10 @@ struct Run {
   double seconds;
 };
 
-// Stretch from the Young-Laplace equilibrium at 0.8 S*_qs (diffusion length l_d, degenerate or
-// constant mobility; defaults of FlowParams / GridParams if not given).
+// Stretch from the Young-Laplace equilibrium at 0.8 S*_qs (diffusion length l_d, the mobility's
+// weight, interface width cahn * dr; defaults of FlowParams / GridParams if not given).
 Run stretch(double ti, double tj, double ca, int nr, double s_qs, double l_d = FlowParams{}.diffusion_length,
-            bool degenerate = GridParams{}.degenerate_mobility) {
+            MobilityWeight weight = GridParams{}.mobility_weight, double cahn = GridParams{}.cahn) {
   FlowParams f;
   f.ca = ca;
   f.we = dynamic::thesis::water_weber(ca);
@@ -34,15 +36,15 @@ Run stretch(double ti, double tj, double ca, int nr, double s_qs, double l_d = F
   GridParams g;
   g.nr = nr;
   g.nz = 2 * nr / 3;
-  g.degenerate_mobility = degenerate;
+  g.mobility_weight = weight;
+  g.cahn = cahn;
   const auto t0 = std::chrono::steady_clock::now();
   auto r = stretch_to_rupture(sphere_bridge_case(0.1, wp::core::deg_to_rad(ti), wp::core::deg_to_rad(tj), 0.8 * s_qs, f, g));
   return {std::move(r), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
 }
 
 void slow_stretching(SceneContext& ctx) {
-  const std::vector<double> cas = ctx.full() ? std::vector<double>{0.01, 0.003, 1e-3, 3e-4, 1e-4}
-                                             : std::vector<double>{0.01, 0.003, 1e-3};
+  const std::vector<double> cas{0.01, 0.003, 1e-3, 3e-4, 1e-4};  // [2]: Table 4-6's Ca = 1e-3
   const int nr = ctx.full() ? 48 : 32;
   std::vector<Column> cols{{"Ca (-)", cas}};
   Figure fig{"dyn-slow-stretching.png", "Stretching to rupture: S* against Ca (V = 0.1)", "Ca", "S* / R", true, false, {}};
@@ -64,10 +66,19 @@ void slow_stretching(SceneContext& ctx) {
     const std::vector<double> rising_with_ca(s.rbegin(), s.rend());
     ctx.check_true("S* falls toward the quasi-static value as Ca falls, " + name, "decreasing with falling Ca",
                    fmt::format("{:.3f}", fmt::join(s, " / ")), increasing(rising_with_ca), "thesis Fig. 4-16: S* rises with Ca");
-    ctx.check_close("S* at Ca = 1e-3 against the quasi-static S*, " + name, qs.rupture_distance, s[2],
+    ctx.check_close("S* at the lowest Ca (1e-4) against the quasi-static S*, " + name, qs.rupture_distance, s.back(),
                     wp::core::Tolerance{0.0, 0.05}, "thesis: within 5 % of the quasi-static asymptote for Ca <= 1e-3 (Fig. 4-16)");
-    ctx.check_close("transfer fraction at the lowest Ca, " + name, qs.transfer_fraction, tf.back(), wp::core::Tolerance{0.02, 0.0},
-                    "the quasi-static split; 0.02 is the thesis's plotting precision of TF (Figs. 4-22..4-26)");
+    if (ti == tj) {
+      ctx.check_close("transfer fraction at the lowest Ca, " + name, qs.transfer_fraction, tf.back(), wp::core::Tolerance{0.02, 0.0},
+                      "the symmetric split; 0.02 is the thesis's plotting precision of TF (Figs. 4-22..4-26)");
+    } else {
+      // Unequal angles: past the fold the bridge collapses dynamically at any Ca, so the split
+      // at the fold's neck is not the low-Ca limit; the thesis's own Navier-Stokes runs are the reference.
+      ctx.check_close("S* at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6, intermediate grid), " + name,
+                      0.560, s[2], wp::core::Tolerance{0.0, 0.01}, "1 %: the thesis's coarse-to-fine spread (0.557 / 0.560 / 0.562)");
+      ctx.check_close("TF of sphere j at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6), " + name, 0.049,
+                      1.0 - tf[2], wp::core::Tolerance{0.02, 0.0}, "0.02: the thesis's plotting precision of TF (Figs. 4-22..4-26)");
+    }
     ctx.check_true("sharp liquid volume drift below 0.5 % up to rupture, " + name, "< 0.005",
                    fmt::format("{:.4f}", fmt::join(drift, " / ")), *std::max_element(drift.begin(), drift.end()) < 0.005,
                    "issue 6 acceptance");
@@ -77,6 +88,13 @@ void slow_stretching(SceneContext& ctx) {
                        fmt::format("{:.3f}", fmt::join(tf, " / ")), fmt::format("{}", fmt::join(cas, " / ")),
                        fmt::format("{:.3f}", fmt::join(drift, " / ")));
   }
+  got += "Finding: for unequal angles the split at the Young-Laplace fold's neck (TF_i 0.875 for 30/50) is not the "
+         "low-Ca limit. Past the fold no equilibrium is left and the bridge collapses on its own capillary time at any "
+         "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (probed on 32 x 21: "
+         "0.978 at Ca = 3e-4 and 0.985 at 1e-4, with S* 0.517 and 0.494 against the fold's 0.504). The thesis's FLUENT "
+         "runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). On 48 x 32 the Ca = 1e-3 run gives S* 0.579 "
+         "and TF_j 0.056 (probed outside the report), so the S* agreement on 32 x 21 owes part to the grid (see "
+         "dyn-grid-study: with eps = dr, S* grows under refinement). ";
   got += "Finding: the contact lines move only by Cahn-Hilliard diffusion (no slip on the spheres), with the mobility "
          "M = l_d^2 / Ca of a fixed diffusion length. At low Ca that mobility is large, which brings S* to the "
          "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
@@ -87,44 +105,101 @@ void slow_stretching(SceneContext& ctx) {
   ctx.figure(fig);
   ctx.thesis_states("S* rises with Ca and approaches the quasi-static value (0.62 for V = 0.1, theta = 30) for Ca <= 1e-3 "
                     "(Fig. 4-16); the split follows the quasi-static one at low Ca and tends to 0.5 for Ca >= 0.1.");
+  ctx.thesis_states("Table 4-6 (case 6: V = 0.1, theta 30/50, FLUENT, intermediate grid): S* = 0.560 and TF of the 50 deg "
+                    "sphere 0.049 at Ca = 1e-3; 0.703 and 0.202 at Ca = 1e-2 (the Weber number of these runs is not stated).");
   ctx.we_got(got);
 }
 
-void grid_study(SceneContext& ctx) {
-  // Ratio 1.5, as Table 4-3's 5040 / 10800 / 24300 cells: 32 x 21, then the coarse and medium presets.
-  const std::vector<int> grids{32, grid_preset(GridLevel::coarse).nr, grid_preset(GridLevel::medium).nr};
-  const auto qs = YoungLaplaceBridge(angles(0.1, 30, 30)).rupture();
-  std::vector<double> s, cells, secs, steps;
+// Three grids of ratio 1.5 (as Table 4-3's 5040 / 10800 / 24300 cells): S*, the ratio of successive
+// differences, the observed order and (if monotone) the Richardson estimate with Roache's GCI.
+struct GridSeries {
+  std::vector<double> s, cells, secs, steps, drift;
+  double q = 0.0, order = 0.0, extrapolated = 0.0, gci = 0.0;
+  bool monotone = false;
+};
+
+// eps_fixed > 0: the interface width eps / R held fixed (the same diffuse-interface model on every
+// grid); 0: eps = dr, so that the model tends to its sharp-interface limit with the grid.
+GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs) {
+  GridSeries g;
   for (int n : grids) {
-    const Run run = stretch(30, 30, 1e-2, n, qs.rupture_distance);
-    s.push_back(run.r.rupture_distance), cells.push_back(run.r.cells), secs.push_back(run.seconds);
-    steps.push_back(static_cast<double>(run.r.steps));
+    const double cahn = eps_fixed > 0.0 ? eps_fixed / (GridParams{}.r_out / n) : 1.0;
+    const Run run = stretch(30, 30, 1e-2, n, s_qs, FlowParams{}.diffusion_length, GridParams{}.mobility_weight, cahn);
+    g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
+    g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
   }
-  const double q = (s[0] - s[1]) / (s[1] - s[2]);
-  const double order = std::log(std::abs(q)) / std::log(1.5);
-  const bool monotone = q > 1.0;
-  const double extrapolated = monotone ? s[2] + (s[2] - s[1]) / (std::pow(1.5, order) - 1.0) : s[2];
+  g.q = (g.s[0] - g.s[1]) / (g.s[1] - g.s[2]);
+  g.order = std::log(std::abs(g.q)) / std::log(1.5);
+  g.monotone = g.q > 1.0;
+  if (g.monotone) {
+    const double e = (g.s[2] - g.s[1]) / (std::pow(1.5, g.order) - 1.0);
+    g.extrapolated = g.s[2] + e;
+    g.gci = 1.25 * std::abs(e) / g.s[2];  // Roache's grid convergence index of the finest grid, factor of safety 1.25
+  }
+  return g;
+}
+
+std::string describe(const GridSeries& g) {
+  return fmt::format("on {:.0f} / {:.0f} / {:.0f} cells: S* = {:.4f} / {:.4f} / {:.4f}, sharp-volume drift {:.3f} / {:.3f} / "
+                     "{:.3f}; ratio of successive differences {:.2f}, observed order {:.2f}{}; wall time {:.1f} / {:.1f} / "
+                     "{:.1f} s for {:.0f} / {:.0f} / {:.0f} steps",
+                     g.cells[0], g.cells[1], g.cells[2], g.s[0], g.s[1], g.s[2], g.drift[0], g.drift[1], g.drift[2], g.q,
+                     g.order,
+                     g.monotone ? fmt::format(", Richardson S* = {:.4f} (GCI {:.1f} %)", g.extrapolated, 100.0 * g.gci)
+                                : std::string(" (not monotone: no Richardson estimate)"),
+                     g.secs[0], g.secs[1], g.secs[2], g.steps[0], g.steps[1], g.steps[2]);
+}
+
+void grid_study(SceneContext& ctx) {
+  const auto qs = YoungLaplaceBridge(angles(0.1, 30, 30)).rupture();
+  const int coarse = grid_preset(GridLevel::coarse).nr, medium = grid_preset(GridLevel::medium).nr,
+            fine = grid_preset(GridLevel::fine).nr;
+  // The model held fixed: eps = 1.5 dr of the coarse preset, so that even the coarsest grid has
+  // 1.5 cells across the interface (the Rayleigh-Plateau rung needed eps >= 1.5..2 dr).
+  const double eps = 1.5 * GridParams{}.r_out / coarse;
+  const GridSeries fixed = grid_series({coarse, medium, fine}, eps, qs.rupture_distance);
+  // The sharp-interface limit: eps = dr on 32 x 21 and the coarse and medium presets.
+  const GridSeries sharp = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance);
   std::vector<double> err;
-  for (double v : s) err.push_back(std::abs(v - extrapolated));
-  ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", cells}, {"S* (-)", s}, {"wall seconds (s)", secs}, {"steps (-)", steps},
+  for (double v : fixed.s) err.push_back(std::abs(v - fixed.extrapolated));
+  ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
+                                       {"steps (-)", fixed.steps}, {"volume drift (-)", fixed.drift},
                                        {"|S* - S*_Richardson| (-)", err}});
-  ctx.figure({"dyn-grid-study.png", "Grid study at Ca = 0.01 (V = 0.1, theta = 30): S* error against cost", "wall seconds",
-              "|S* - Richardson estimate|", true, true, {{"NS", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
-  ctx.check_true("S* converges monotonically under refinement (ratio of differences > 1)", "> 1", q, monotone,
-                 "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
-  ctx.check_true("medium-grid (72 x 48) rupture run at Ca = 0.01 under 30 s", "< 30 s", secs[2], secs[2] < 30.0,
+  ctx.write_csv("dyn-grid-study-sharp-limit.csv", {{"cells (-)", sharp.cells}, {"S* (-)", sharp.s}, {"wall seconds (s)", sharp.secs},
+                                                   {"volume drift (-)", sharp.drift}});
+  ctx.figure({"dyn-grid-study.png", "Grid study at Ca = 0.01 (V = 0.1, theta = 30), eps fixed: S* error against cost",
+              "wall seconds", "|S* - Richardson estimate|", true, true,
+              {{"NS, eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
+  ctx.figure({"dyn-grid-study-s.png", "S* against cells: eps fixed, and eps = dr (sharp-interface limit)", "cells", "S* / R", true,
+              false,
+              {{"eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "cells (-)", "S* (-)", "points"},
+               {"eps = dr", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"}}});
+  ctx.check_true("S* converges monotonically under refinement at fixed eps (ratio of differences > 1)", "> 1", fixed.q,
+                 fixed.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
+  ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.order, fixed.order >= 1.0 && fixed.order <= 2.0,
+                 "the scheme's formal orders: second order in space (first at limited extrema), first order in time with "
+                 "dt ~ h^1.5 (capillary limit), so the observed order of S* lies between 1 and 2");
+  ctx.check_true("S* converges as eps = dr falls with the grid (sharp-interface limit)", "> 1", sharp.q, sharp.monotone,
+                 "the model's own limit: without it S* depends on the interface width");
+  const double medium_secs = sharp.secs[2];
+  ctx.check_true("medium-grid (72 x 48) rupture run at Ca = 0.01 under 30 s", "< 30 s", medium_secs, medium_secs < 30.0,
                  "issue 6 speed target (wall time of this run, single-threaded, on the machine that wrote the report)");
   ctx.thesis_states("Table 4-3 (Ca ~ 1.4e-5): S* = 0.638 / 0.634 / 0.633 on grids of 5040 / 10800 / 24300 cells.");
-  ctx.we_got(fmt::format("At Ca = 0.01 on {} / {} / {} cells: S* = {:.4f} / {:.4f} / {:.4f} (quasi-static {:.4f}); ratio of "
-                         "successive differences {:.2f}, observed order {:.2f}{}; wall time {:.1f} / {:.1f} / {:.1f} s for "
-                         "{:.0f} / {:.0f} / {:.0f} steps.",
-                         cells[0], cells[1], cells[2], s[0], s[1], s[2], qs.rupture_distance, q, order,
-                         monotone ? fmt::format(", Richardson S* = {:.4f}", extrapolated) : " (not monotone: no Richardson estimate)",
-                         secs[0], secs[1], secs[2], steps[0], steps[1], steps[2]));
+  ctx.we_got(fmt::format("At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. With "
+                         "eps = dr, {}.",
+                         qs.rupture_distance, eps, describe(fixed), describe(sharp)));
+  ctx.we_got("Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
+             "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
+             "limit does not come: with eps = dr, S* grows as the grid is refined. The doubly degenerate mobility lets "
+             "liquid diffuse only inside the interface layer, so the contact line's mobility shrinks with eps and the "
+             "contact lines hold on longer. Scaling M with 1 / eps is not enough (probed outside the report, from S0 = 0.4: "
+             "S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). The sharp-volume drift is a property of the model at a given eps. "
+             "It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 where "
+             "mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the drifts above).");
 }
 
 // The contact lines move by Cahn-Hilliard diffusion: S* and the sharp-volume budget against the
-// diffusion length l_d = sqrt(M mu) and the mobility's form, at Ca = 0.01 on two grids.
+// diffusion length l_d = sqrt(M mu) and the mobility's weight, at Ca = 0.01 on two grids.
 void contact_line_mobility(SceneContext& ctx) {
   const std::vector<double> lds{0.02, 0.05, 0.1, 0.2};
   const auto qs = YoungLaplaceBridge(angles(0.1, 30, 30)).rupture();
@@ -134,18 +209,26 @@ void contact_line_mobility(SceneContext& ctx) {
   Figure fv{"dyn-contact-line-volume.png", "Sharp-volume drift up to rupture against the diffusion length", "l_d / R",
             "|V(phi > 0) / V0 - 1|", true, true, {}};
   std::string got;
+  const std::vector<std::pair<MobilityWeight, std::string>> weights{
+      {MobilityWeight::degenerate_squared, "w^2"}, {MobilityWeight::degenerate, "w"}, {MobilityWeight::constant, "constant"}};
   for (int nr : {32, 48})
-    for (bool deg : {true, false}) {
+    for (const auto& [weight, label] : weights) {
       std::vector<double> s, drift;
       for (double ld : lds) {
-        const Run run = stretch(30, 30, 1e-2, nr, qs.rupture_distance, ld, deg);
-        s.push_back(run.r.rupture_distance), drift.push_back(run.r.volume_drift);
+        try {
+          const Run run = stretch(30, 30, 1e-2, nr, qs.rupture_distance, ld, weight);
+          s.push_back(run.r.rupture_distance), drift.push_back(run.r.volume_drift);
+        } catch (const wp::core::SolverError& e) {  // part of the finding: the run and its failure are reported
+          s.push_back(std::numeric_limits<double>::quiet_NaN()), drift.push_back(std::numeric_limits<double>::quiet_NaN());
+          got += fmt::format("{} x {} mobility {}, l_d = {}: {}. ", nr, 2 * nr / 3, label, ld, e.what());
+        }
       }
-      const std::string name = fmt::format("{} x {} {} mobility", nr, 2 * nr / 3, deg ? "degenerate" : "constant");
+      const std::string name = fmt::format("{} x {} mobility {}", nr, 2 * nr / 3, label);
+      const std::string style = weight == GridParams{}.mobility_weight ? "line" : "dashed";
       cols.push_back({"S* " + name + " (-)", s});
       cols.push_back({"drift " + name + " (-)", drift});
-      fs.series.push_back({name, "dyn-contact-line-mobility.csv", "l_d (R)", "S* " + name + " (-)", deg ? "line" : "dashed"});
-      fv.series.push_back({name, "dyn-contact-line-mobility.csv", "l_d (R)", "drift " + name + " (-)", deg ? "line" : "dashed"});
+      fs.series.push_back({name, "dyn-contact-line-mobility.csv", "l_d (R)", "S* " + name + " (-)", style});
+      fv.series.push_back({name, "dyn-contact-line-mobility.csv", "l_d (R)", "drift " + name + " (-)", style});
       got += fmt::format("{}: S* {} and drift {} for l_d = {}. ", name, fmt::format("{:.3f}", fmt::join(s, " / ")),
                          fmt::format("{:.3f}", fmt::join(drift, " / ")), fmt::format("{}", fmt::join(lds, " / ")));
     }
@@ -157,7 +240,14 @@ void contact_line_mobility(SceneContext& ctx) {
   ctx.thesis_states("The thesis's FLUENT runs move the contact line by the numerical slip of the VOF scheme on a no-slip wall, "
                     "with a static contact angle (4.5.1).");
   ctx.we_got(got + fmt::format("Quasi-static S* {:.4f}. The diffusion length trades contact-line mobility against the "
-                               "liquid kept inside phi > 0: no value gives both on these grids.", qs.rupture_distance));
+                               "liquid kept inside phi > 0: no value gives both on these grids. The weight w = (1 - phi_P^2)"
+                               "(1 - phi_N^2) lets a halo of dissolved liquid spread into the gas beside the interface (phi "
+                               "about -0.97, the liquid's equilibrium bulk shift), and the halo grows as Ca falls (M = l_d^2 / "
+                               "Ca): w^2 stops most of it at the cost of stiffer contact lines (probed on 48 x 32 outside the report: drift "
+                               "1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 / 0.637 / 0.611; on 72 x 48: 0.65 / 0.58 % "
+                               "at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), but it blows up where the contact lines are stiffest "
+                               "(48 x 32 with l_d = 0.02 above; 16 x 10 cells at Ca = 0.1, We = 720), so w stays the default.",
+                               qs.rupture_distance));
 }
 
 const SceneInfo kMob{"dyn-contact-line-mobility", "Dynamic solver: S* and volume drift against the contact-line diffusion length", "4.5 (solver sensitivity)"};

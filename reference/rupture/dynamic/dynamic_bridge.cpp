@@ -209,18 +209,25 @@ struct DynamicBridge::Impl {
   // ---- finite-volume operators ----
   // Sum over the faces of each interior cell of grad(f) . S (outward), without the wall faces
   // when `walls` is false. The result is stored per interior cell in `out`.
-  // Face weights: (1 - phi_P^2)(1 - phi_N^2) (a doubly degenerate Cahn-Hilliard mobility, which
-  // vanishes in the bulk phases so that little liquid diffuses into the gas) or 1 / rho_f (the
-  // pressure equation).
-  enum class Weight { none, degenerate, inverse_density };
+  // Face weights: the mobility's (see MobilityWeight) or 1 / rho_f (the pressure equation).
+  enum class Weight { none, degenerate, degenerate_squared, inverse_density };
+  Weight mobility_weight() const {
+    switch (c.grid.mobility_weight) {
+      case MobilityWeight::constant: return Weight::none;
+      case MobilityWeight::degenerate: return Weight::degenerate;
+      case MobilityWeight::degenerate_squared: return Weight::degenerate_squared;
+    }
+    return Weight::none;
+  }
+
   void face_laplacian(const Field& f, Field& out, bool walls, bool outlet, Weight wt = Weight::none) const {
     const int nr = g.nr(), nz = g.nz();
     std::fill(out.begin(), out.end(), 0.0);
     auto weight = [&](std::size_t P, std::size_t N) {
       if (wt == Weight::inverse_density) return 2.0 / (rho[P] + rho[N]);
       if (wt == Weight::none) return 1.0;
-      const double a = clip(phi[P]), b = clip(phi[N]);
-      return (1.0 - a * a) * (1.0 - b * b);
+      const double a = clip(phi[P]), b = clip(phi[N]), w = (1.0 - a * a) * (1.0 - b * b);
+      return wt == Weight::degenerate ? w : w * w;
     };
     for (int j = 0; j < nz; ++j)
       for (int i = 1; i <= nr; ++i) {
@@ -351,16 +358,19 @@ struct DynamicBridge::Impl {
     check_finite();
   }
 
-  // Linearly implicit Cahn-Hilliard step with stabilization s = 2 (Shen & Yang 2010), on the new grid:
+  // Linearly implicit Cahn-Hilliard step, on the new grid:
   //   V' phi' - dt M sum w_f grad(mu') . S = V phi - dt sum (U - G) phi_f          (conservative ALE)
   //   mu' = lambda [(f'(phi) + s (phi' - phi)) / eps^2 - lap phi'],  f'(phi) = phi^3 - phi
-  // with the wetting part of lap phi (`wet`) explicit; the face weights w_f from the old phi.
+  // with s = max(f''(phi), 0): f' linearized where the double well is convex, explicit where it is
+  // concave. A constant s = 2 (Shen & Yang 2010) leaves an O(s dt / eps^2) interfacial drag that at a
+  // fixed cfl grows under refinement (6.6 x Lamb's damping of a drop on n = 32; with max(f'', 0):
+  // 1.3 x). The wetting part of lap phi (`wet`) is explicit; the face weights w_f from the old phi.
   void cahn_hilliard(double dt, const Field& vol_old, const Field& adv, const Field& wet) {
     const int nr = g.nr(), nz = g.nz(), N = nr * nz;
-    const double s = 2.0, e2 = eps * eps;
+    const double e2 = eps * eps;
     const auto lap_mu = probe([&](Field& x, Field& y) {
       fill_ghosts(x, Kind::scalar);
-      face_laplacian(x, y, false, false, c.grid.degenerate_mobility ? Weight::degenerate : Weight::none);
+      face_laplacian(x, y, false, false, mobility_weight());
     });
     const auto lap_phi = probe([&](Field& x, Field& y) {
       fill_ghosts(x, Kind::scalar);
@@ -374,7 +384,7 @@ struct DynamicBridge::Impl {
       for (int i = 0; i < nr; ++i) {
         const int row = j * nr + i;
         const auto k = idx(i, j);
-        const double V = g.volume()[k], ph = phi[k];
+        const double V = g.volume()[k], ph = phi[k], s = std::max(3.0 * ph * ph - 1.0, 0.0);
         t.emplace_back(2 * row, 2 * row, V);
         t.emplace_back(2 * row + 1, 2 * row + 1, 1.0);
         t.emplace_back(2 * row + 1, 2 * row, -lambda * s / e2);

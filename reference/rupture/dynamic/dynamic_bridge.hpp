@@ -52,6 +52,13 @@ struct FlowParams {
 // Throws core::ParameterError naming the field, its value and the allowed range.
 void validate(const FlowParams& f);
 
+// The Cahn-Hilliard mobility on a face between cells P and N: M times 1, w or w^2 with
+// w = (1 - phi_P^2)(1 - phi_N^2). A degenerate weight confines diffusion to the interface layer; w^2
+// also stops most of the halo of dissolved liquid that spreads into the gas next to it (the
+// liquid's equilibrium bulk shift), which w lets grow at low Ca, but its stiffer contact lines
+// can blow up (16 x 10 cells at Ca = 0.1, We = 720; l_d = 0.02 on 48 x 32), so w is the default.
+enum class MobilityWeight { constant, degenerate, degenerate_squared };
+
 // The grid and the phase-field resolution.
 struct GridParams {
   int nr = 96;           // cells in r, [8, 2048]
@@ -59,7 +66,7 @@ struct GridParams {
   double r_out = 0.8;    // outer (pressure) boundary r / R, (0, 0.99] for spheres
   double cahn = 1.0;     // interface width eps in units of the radial cell size dr, [0.5, 4]
   double cfl = 0.25;     // safety factor on every explicit time-step limit, (0, 1]
-  bool degenerate_mobility = true;  // M (1 - phi_P^2)(1 - phi_N^2) on faces: no diffusion through the bulk phases
+  MobilityWeight mobility_weight = MobilityWeight::degenerate;
 };
 
 // Grid presets in the thesis's style (Table 4-3 had 5040 / 10800 / 24300 cells).
