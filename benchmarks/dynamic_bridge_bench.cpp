@@ -24,7 +24,10 @@ void BM_DynamicBridgeStep(benchmark::State& state) {
   const auto level = static_cast<GridLevel>(state.range(0));
   const double theta = wp::core::deg_to_rad(30.0);
   DynamicBridge solver(sphere_bridge_case(0.1, theta, theta, 0.5, FlowParams{}, grid_preset(level)));
-  solver.step();  // warm-up: the first step orders and factors the pressure matrix, later ones mostly reuse the factors
+  // Warm-up past the start-up transient (the first step orders and factors the matrices; in the
+  // first few the flow adapts fastest and the factors age quickly), so that the timed steps cost
+  // what the steps of a stretching run cost on average.
+  for (int k = 0; k < 40; ++k) solver.step();
   for (auto _ : state) {
     solver.step();
     benchmark::DoNotOptimize(&solver);  // the pointer form: DoNotOptimize on a reference is unreliable with GCC in 1.7.1
@@ -40,5 +43,5 @@ BENCHMARK(BM_DynamicBridgeStep)
     ->Arg(static_cast<int>(GridLevel::medium))
     ->Arg(static_cast<int>(GridLevel::fine))
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.3);  // several steps, so the occasional refactoring is averaged in
+    ->MinTime(1.0);  // tens of steps, so the occasional refactoring is averaged in
 }  // namespace
