@@ -25,7 +25,7 @@ struct Held {
 
 // Hold the bridge still for t = 0.15 (R / v with Ca = 0.01: about 15 capillary-viscous times
 // mu R / sigma) and average the liquid pressure over the second half.
-Held hold(const Case& k, int nr) {
+Held hold(const Case& k, int nr, double cahn = GridParams{}.cahn) {
   FlowParams f;
   f.ca = 1e-2;
   f.we = dynamic::thesis::water_weber(f.ca);
@@ -34,6 +34,7 @@ Held hold(const Case& k, int nr) {
   GridParams g;
   g.nr = nr;
   g.nz = 2 * nr / 3;
+  g.cahn = cahn;
   DynamicBridge b(sphere_bridge_case(0.1, wp::core::deg_to_rad(k.ti), wp::core::deg_to_rad(k.tj), 0.4, f, g));
   const double v0 = b.state().sharp_volume, t_end = 0.15;
   double sum = 0.0, weight = 0.0;
@@ -43,6 +44,37 @@ Held hold(const Case& k, int nr) {
   }
   const FlowState s = b.state();
   return {sum / weight, s.neck_radius, s.neck_z, s.max_speed, s.sharp_volume / v0 - 1.0};
+}
+
+// The pressure of the 30/30 bridge against the interface's resolution: eps = 1, 1.5, 2 dr on the
+// finest fast grid, and eps = 2 dr on three grids (ratio 1.5) with Richardson's estimate of the
+// sharp-interface limit (eps and dr -> 0 together).
+std::string profile_resolution(SceneContext& ctx) {
+  const Case k{30, 30, 0.0};
+  const YoungLaplaceBridge yl(angles(0.1, k.ti, k.tj, k.bond));
+  const double p_yl = yl.equilibrium(0.4).pressure;
+  std::vector<double> cahns{1.0, 1.5, 2.0}, p_cahn;
+  for (double c : cahns) p_cahn.push_back(hold(k, 54, c).pressure);
+  const std::vector<int> grids{36, 54, 81};
+  std::vector<double> p2;
+  for (int n : grids) p2.push_back(n == 54 ? p_cahn[2] : hold(k, n, 2.0).pressure);
+  const double q = (p2[0] - p2[1]) / (p2[1] - p2[2]);
+  const double order = std::log(std::abs(q)) / std::log(1.5);
+  const bool monotone = q > 1.0;
+  const double e = monotone ? (p2[2] - p2[1]) / (std::pow(1.5, order) - 1.0) : 0.0;
+  const double extrapolated = p2[2] + e, gci = 1.25 * std::abs(e) / p2[2];
+  ctx.check_true("pressure, theta 30/30, eps = 2 dr: monotone convergence on 36 / 54 / 81 columns", "> 1", q, monotone,
+                 "Richardson extrapolation needs monotone convergence");
+  ctx.check_close("pressure, theta 30/30: Richardson estimate of the sharp-interface limit (eps = 2 dr -> 0)", p_yl,
+                  extrapolated, wp::core::Tolerance{0.0, gci},
+                  "the sequence's own grid convergence index (Roache, factor of safety 1.25)");
+  ctx.write_csv("dyn-static-bridge-resolution.csv", {{"eps / dr (-)", cahns}, {"P on 54 columns (-)", p_cahn},
+                                                    {"columns (-)", {36.0, 54.0, 81.0}}, {"P with eps = 2 dr (-)", p2}});
+  return fmt::format("Interface resolution, theta 30/30 (Young-Laplace P {:.4f}): on 54 x 36 cells P = {} with eps = {} dr; "
+                     "with eps = 2 dr on 36 / 54 / 81 columns P = {} (ratio of differences {:.2f}, observed order {:.2f}, "
+                     "Richardson P = {:.4f}, GCI {:.1f} %). ",
+                     p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
+                     fmt::format("{:.4f}", fmt::join(p2, " / ")), q, order, extrapolated, 100.0 * gci);
 }
 
 void run(SceneContext& ctx) {
@@ -96,10 +128,16 @@ void run(SceneContext& ctx) {
                        fmt::format("{:.3f}", fmt::join(ep, " / ")), fmt::format("{:.4f}", fmt::join(h, " / ")),
                        sp.front(), sp.back(), 100 * dv.front(), 100 * dv.back());
   }
-  got += "Finding: the neck is right on every grid, and the pressure converges at 60 deg, but not at 20-40 deg: there "
-         "the liquid wedge between the meniscus and the sphere is thinner than the diffuse interface (about 4 eps) "
-         "for some 7 eps from the contact line, so the contact region is under-resolved on these grids (a grid "
-         "clustered toward the walls, or a sharper interface, is the remedy). ";
+  got += profile_resolution(ctx);
+  got += "Finding: the neck is right on every grid; the pressure with eps = dr is 2-12 % low at every angle and does "
+         "not converge. The series above shows why: with eps = dr the discrete tanh profile is under-resolved and "
+         "carries too little surface tension, so the pressure rises toward Young-Laplace as the interface spans more "
+         "cells. At a fixed eps the error falls as (dr / eps)^2 (probed outside the report: 0.8923 -> 0.9356 for eps = "
+         "0.0148 from 54 to 81 columns, 0.9954 -> 1.0058 for eps = 0.0444 from 36 to 54 columns, both -0.078 (dr / "
+         "eps)^2). With eps = 2 dr the sequence converges, and its Richardson limit lies 2.7 % below Young-Laplace, "
+         "beyond its GCI: the sharp-interface limit of the diffuse model is not quite the exact meniscus. A suspect, "
+         "not shown: at 20-40 deg the liquid wedge between the meniscus and the sphere is thinner than the diffuse "
+         "interface for some 7 eps from the contact line. ";
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
   ctx.thesis_states("Not in the thesis: the dynamic model must hold an equilibrium bridge still (ladder rung 4 of issue 6).");
