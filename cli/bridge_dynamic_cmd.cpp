@@ -36,6 +36,9 @@ struct DynamicArgs {
   double density_ratio = dyn::FlowParams{}.density_ratio;
   double viscosity_ratio = dyn::FlowParams{}.viscosity_ratio;
   std::string grid = "medium";
+  double interface_cells = dyn::GridParams{}.cahn;
+  double diffusion_length = dyn::FlowParams{}.diffusion_length;
+  std::string mobility_weight = "w";
   double initial_separation = 0.0;
   bool initial_separation_given = false;
   std::string snapshots, vtk;
@@ -57,6 +60,14 @@ dyn::GridParams parse_grid(const std::string& text) {
   g.nr = static_cast<int>(n);
   g.nz = static_cast<int>(std::lround(2.0 * static_cast<double>(n) / 3.0));
   return g;
+}
+
+// constant | w | w2: the Cahn-Hilliard mobility's face weight (1, w or w^2, w = (1 - phi_P^2)(1 - phi_N^2)).
+dyn::MobilityWeight parse_mobility_weight(const std::string& text) {
+  if (text == "constant") return dyn::MobilityWeight::constant;
+  if (text == "w") return dyn::MobilityWeight::degenerate;
+  if (text == "w2") return dyn::MobilityWeight::degenerate_squared;
+  throw core::InputError("mobility_weight: '" + text + "' is not constant, w or w2");
 }
 
 // Gap values in (s0, max_separation], ascending.
@@ -104,7 +115,12 @@ void run(const DynamicArgs& a) {
   flow.bond = a.bond;
   flow.density_ratio = a.density_ratio;
   flow.viscosity_ratio = a.viscosity_ratio;
-  const dyn::GridParams grid = parse_grid(a.grid);
+  core::require_range("diffusion_length", a.diffusion_length, 0.0, 1.0, true, false);
+  flow.diffusion_length = a.diffusion_length;
+  dyn::GridParams grid = parse_grid(a.grid);
+  core::require_range("interface_cells", a.interface_cells, 0.5, 4.0);
+  grid.cahn = a.interface_cells;
+  grid.mobility_weight = parse_mobility_weight(a.mobility_weight);
   core::require_range("progress_every", a.progress_every, 1.0, 1e9);
 
   rupture::BridgeParams qs_params;
@@ -143,6 +159,9 @@ void run(const DynamicArgs& a) {
   out["viscosity_ratio"] = flow.viscosity_ratio;
   out["nr"] = grid.nr;
   out["nz"] = grid.nz;
+  out["interface_width"] = grid.cahn * grid.r_out / grid.nr;
+  out["diffusion_length"] = flow.diffusion_length;
+  out["mobility_weight"] = a.mobility_weight;
   out["initial_separation"] = s0;
   out["quasi_static_rupture_distance"] = qs.rupture_distance;
   out["quasi_static_transfer_fraction"] = qs.transfer_fraction;
@@ -180,6 +199,15 @@ void add_bridge_dynamic(CLI::App& app) {
   sub->add_option("--density-ratio", a->density_ratio, "rho_gas / rho_liquid, (0, 1]; default air over water")->capture_default_str();
   sub->add_option("--viscosity-ratio", a->viscosity_ratio, "mu_gas / mu_liquid, (0, 1]; default air over water")->capture_default_str();
   sub->add_option("--grid", a->grid, "coarse, medium, fine or N (nr = N, nz = round(2N/3), N in [12, 2048])")->capture_default_str();
+  sub->add_option("--interface-cells", a->interface_cells,
+                  "Interface width eps in radial cells, [0.5, 4] (hold eps / R fixed across grids for a grid study)")
+      ->capture_default_str();
+  sub->add_option("--diffusion-length", a->diffusion_length,
+                  "Cahn-Hilliard diffusion length l_d / R, (0, 1]: the mobility is l_d^2 / Ca")
+      ->capture_default_str();
+  sub->add_option("--mobility-weight", a->mobility_weight,
+                  "constant, w or w2: the mobility's face weight, w = (1 - phi_P^2)(1 - phi_N^2)")
+      ->capture_default_str();
   auto* s0 = sub->add_option("--initial-separation", a->initial_separation,
                              "Starting gap S0 / R, (0, quasi-static S*); default 0.8 x the quasi-static rupture distance");
   sub->add_option("--snapshots", a->snapshots, "S1,S2,...: gaps / R at which to record snapshots, each in (S0, 3]");

@@ -48,6 +48,9 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   expect_bad("--ca 0.1 --initial-separation 0.5 --snapshots 3.5",
              "snapshot separation = 3.5 is outside the allowed range (initial_separation = 0.5, 3]");
   expect_bad("--ca 0.1 --snapshots 0.6,x", "snapshots: 'x' is not a number");
+  expect_bad("--ca 0.1 --interface-cells 5", "interface_cells = 5 is outside the allowed range [0.5, 4]");
+  expect_bad("--ca 0.1 --diffusion-length 0", "diffusion_length = 0 is outside the allowed range (0, 1]");
+  expect_bad("--ca 0.1 --mobility-weight cubic", "mobility_weight: 'cubic' is not constant, w or w2");
   // The solver's own parameters are validated by its constructors (same exit status).
   expect_bad_prefix("--ca 0.1 --grid 16 --density-ratio 2", "density_ratio = 2 is outside the allowed range");
   expect_bad_prefix("--ca 0.1 --grid 16 --viscosity-ratio 0", "viscosity_ratio = 0 is outside the allowed range");
@@ -62,6 +65,22 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
 // sanitizers too): it ruptures past its start, conserves the integral of (1 + phi) / 2 to
 // round-off, and its VTK files are read by VTK. (The sharp, phi > 0, volume is not yet held to
 // the 0.5 %: the dyn-slow-stretching scene records that failing check.)
+// The interface and mobility options reach the solver: echoed in the JSON, and they move S*.
+TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
+  auto run = [](const std::string& extra) {
+    const auto r = wp::test::run_cli("bridge-dynamic --ca 0.1 --grid 16 --progress-every 1000 --json " + extra);
+    EXPECT_EQ(r.status, 0) << r.out;
+    return nlohmann::json::parse(r.out.substr(r.out.find("{\n")));
+  };
+  const auto base = run("");
+  const auto other = run("--interface-cells 2 --diffusion-length 0.2 --mobility-weight constant");
+  EXPECT_DOUBLE_EQ(base["interface_width"].get<double>(), 0.8 / 16);
+  EXPECT_DOUBLE_EQ(other["interface_width"].get<double>(), 2 * 0.8 / 16);
+  EXPECT_EQ(other["diffusion_length"].get<double>(), 0.2);
+  EXPECT_EQ(other["mobility_weight"].get<std::string>(), "constant");
+  EXPECT_NE(base["rupture_distance"].get<double>(), other["rupture_distance"].get<double>());
+}
+
 TEST(BridgeDynamicCli, TinyRunRupturesAndWritesVtk) {
   const auto dir = std::filesystem::temp_directory_path() / "wp_bridge_dynamic_test";
   std::filesystem::remove_all(dir);
