@@ -1,7 +1,8 @@
 // The dynamic (Navier-Stokes, Cahn-Hilliard) bridge on coarse grids: the cheap rungs of its
 // verification ladder (Laplace pressure of a static drop, a static bridge against the exact
 // Young-Laplace equilibrium), exact conservation on the stretching grid, determinism, a short
-// stretch to rupture, grid convergence at a fixed interface width, and the messages for bad input.
+// stretch to rupture, grid convergence at a fixed interface width, the mobility weights, and the
+// messages for bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -117,6 +118,22 @@ TEST(DynamicBridge, RuptureDistanceConvergesAtFixedInterfaceWidth) {
   const double order = std::log(q) / std::log(1.5);
   EXPECT_GE(order, 1.0);
   EXPECT_LE(order, 2.0);
+}
+
+// The w^2 mobility weight stops most of the halo of dissolved liquid that w lets spread into the
+// gas (measured on 24 x 16 at Ca = 1e-3: drift 5.4 % against 12.8 %), at the cost of stiffer contact
+// lines (a later rupture). (On this coarse grid the halo of w reaches the outlet at r = 0.8 and a
+// little liquid, 5e-4 of it, leaves the domain there: the conserved integral is tested elsewhere.)
+TEST(DynamicBridge, SquaredMobilityWeightKeepsMoreOfTheSharpVolume) {
+  DynamicRupture r[2];
+  int k = 0;
+  for (auto w : {MobilityWeight::degenerate, MobilityWeight::degenerate_squared}) {
+    FlowCase c = sphere_bridge(24, 1.0, 1e-3);
+    c.grid.mobility_weight = w;
+    r[k++] = stretch_to_rupture(c);
+  }
+  EXPECT_LT(r[1].volume_drift, 0.6 * r[0].volume_drift) << r[1].volume_drift << " vs " << r[0].volume_drift;
+  EXPECT_GT(r[1].rupture_distance, r[0].rupture_distance);
 }
 
 TEST(DynamicBridge, BadInputNamesTheParameter) {

@@ -98,7 +98,7 @@ LiquidDistance bridge_meridian(const Profile& profile, double separation);
 struct FlowState {
   double time = 0.0;
   double separation = 0.0;       // current gap / R
-  double liquid_volume = 0.0;    // integral of (1 + phi) / 2, / R^3 (exactly conserved by the scheme)
+  double liquid_volume = 0.0;    // integral of (1 + phi) / 2, / R^3 (conserved to round-off until dissolved liquid reaches the outlet)
   double sharp_volume = 0.0;     // volume where phi > 0 (what a sharp interface encloses)
   double neck_radius = 0.0;      // smallest radius of phi = 0 over the grid rows; 0 after rupture
   double neck_z = 0.0;
