@@ -31,7 +31,7 @@ void ReusedLU::factorize(const Matrix& A) {
   analyzed_ = true;
   lu_.factorize(A);
   if (lu_.info() != Eigen::Success) throw core::SolverError("dynamic bridge: sparse LU factorization failed");
-  factored_ = true;
+  reusable_ = true;
 }
 
 bool ReusedLU::refine(const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tol, int sweeps) const {
@@ -45,7 +45,7 @@ bool ReusedLU::refine(const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd
 
 void ReusedLU::solve(const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double rtol) {
   const double tol = rtol * std::max(b.norm(), 1e-300);
-  if (factored_) {
+  if (reusable_) {
     if ((b - A * x).norm() <= tol) return;
     // BiCGSTAB preconditioned by the old factors copes with local changes of A
     Eigen::BiCGSTAB<Matrix, StalePreconditioner> krylov;
@@ -59,7 +59,7 @@ void ReusedLU::solve(const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd&
       // Aged factors: past kStaleIterations a fresh factorization at the next solve costs less
       // than the extra iterations (measured: 40 % less time per stretching run than refactoring
       // only when BiCGSTAB fails).
-      if (krylov.iterations() > kStaleIterations) factored_ = false;
+      if (krylov.iterations() > kStaleIterations) reusable_ = false;
       return;
     }
   }

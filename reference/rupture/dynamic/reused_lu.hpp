@@ -19,7 +19,7 @@ private:
   void factorize(const Matrix& A);
   bool refine(const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tol, int sweeps) const;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu_;  // the fill-reducing ordering is computed once
-  bool analyzed_ = false, factored_ = false;
+  bool analyzed_ = false, reusable_ = false;  // reusable_: factors worth trying on the next matrix
 };
 
 }  // namespace wp::rupture::dynamic
