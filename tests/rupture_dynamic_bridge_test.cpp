@@ -136,6 +136,17 @@ TEST(DynamicBridge, SquaredMobilityWeightKeepsMoreOfTheSharpVolume) {
   EXPECT_GT(r[1].rupture_distance, r[0].rupture_distance);
 }
 
+// A column of liquid hanging from the upper wall with gas between it and the lower wall: cut if the
+// lower wall is a mirror plane (its image hangs below), whole if it is a plate.
+TEST(DynamicBridge, RuptureOnAMirrorPlaneIsSeen) {
+  for (WallKind lower : {WallKind::symmetry, WallKind::plate}) {
+    FlowCase c = static_drop(24);
+    c.lower = {lower, pi / 2};
+    c.liquid = [](double r, double z) { return std::min(0.2 - r, z + 0.3); };  // r < 0.2, z > -0.3 (walls at -+0.5)
+    EXPECT_EQ(DynamicBridge(c).ruptured(), lower == WallKind::symmetry);
+  }
+}
+
 TEST(DynamicBridge, BadInputNamesTheParameter) {
   FlowCase c = static_drop(24);
   c.flow.ca = -1.0;

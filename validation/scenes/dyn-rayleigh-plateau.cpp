@@ -163,9 +163,8 @@ void run(SceneContext& ctx) {
   ctx.we_got(fmt::format(
       "Pinch-off (k a = 0.7, nr = 24, eps = 2 dr): DynamicBridge::ruptured() first holds at t = {:.3f} R/v, the neck then at "
       "z = {:.3f} R, off the mirror plane z = {:.3f} where the linear neck sits: the thread breaks on both sides of a satellite "
-      "drop on that plane. Linear growth alone would take d0 cosh(s t) to 1 at t = {:.3f}. Note for users of ruptured(): it "
-      "looks for liquid-gas-liquid up the axis, so a break exactly on a mirror plane, or this state once the satellite "
-      "on the plane has dissolved, reads as not ruptured.",
+      "drop on that plane. Linear growth alone would take d0 cosh(s t) to 1 at t = {:.3f}. ruptured() looks for liquid-gas-liquid "
+      "up the axis with the column mirrored at symmetry planes, so a break on a mirror plane counts as well.",
       broke.rupture_time, broke.rupture_z, -pi * kRadius / (2 * 0.7), linear_breakup_time(0.7)));
   ctx.check_true("the thread pinches off, k a = 0.7, nr = 24, eps = 2 dr", "ruptured() before twice the linear break-up time",
                  std::isnan(broke.rupture_time) ? std::string("no") : fmt::format("t = {:.3f} (linear {:.3f})", broke.rupture_time, linear_breakup_time(0.7)),

@@ -640,11 +640,20 @@ void DynamicBridge::step(double t_max) { impl_->step(t_max); }
 FlowState DynamicBridge::state() const { return impl_->state(); }
 double DynamicBridge::dt() const { return impl_->dt_last; }
 int DynamicBridge::cells() const { return impl_->g.nr() * impl_->g.nz(); }
+// Liquid, then gas, then liquid again up the axis; a mirror plane reflects the column, so a cut on
+// the plane itself (gas there, liquid beyond it) counts too.
 bool DynamicBridge::ruptured() const {
   const auto& m = *impl_;
+  const int nz = m.g.nz();
+  std::vector<bool> axis;  // liquid in the axis cells, with the mirror images
+  auto add = [&](int j) { axis.push_back(m.phi[m.idx(0, j)] > 0.0); };
+  if (m.c.lower.kind == WallKind::symmetry)
+    for (int j = nz - 1; j >= 0; --j) add(j);
+  for (int j = 0; j < nz; ++j) add(j);
+  if (m.c.upper.kind == WallKind::symmetry)
+    for (int j = nz - 1; j >= 0; --j) add(j);
   bool liquid_below = false, gas_between = false;
-  for (int j = 0; j < m.g.nz(); ++j) {
-    const bool liquid = m.phi[m.idx(0, j)] > 0.0;
+  for (bool liquid : axis) {
     if (liquid && gas_between) return true;
     if (liquid) liquid_below = true;
     if (!liquid && liquid_below) gas_between = true;

@@ -126,7 +126,9 @@ public:
   FlowSnapshot snapshot() const;
   // Liquid volume on each side of z = z_cut (lower, upper).
   std::pair<double, double> split_volume(double z_cut) const;
-  // The liquid column on the axis is cut (phi <= 0 on the axis between liquid below and above).
+  // The liquid column on the axis is cut (phi <= 0 on the axis between liquid below and above; a
+  // symmetry wall mirrors the column, so a cut on the mirror plane counts, and liquid that does not
+  // span the gap between two mirror planes reads as cut from its images).
   bool ruptured() const;
   double dt() const;  // the last step's size
   int cells() const;
