@@ -1,5 +1,6 @@
 // The dynamic (Navier-Stokes, Cahn-Hilliard) bridge on coarse grids: the cheap rungs of its
-// verification ladder (Laplace pressure of a static drop, a static bridge against the exact
+// verification ladder (Laplace pressure of a static drop, a drop's oscillation frequency, a
+// thread's pinch-off, a static bridge against the exact
 // Young-Laplace equilibrium), exact conservation on the stretching grid, determinism, a short
 // stretch to rupture, grid convergence at a fixed interface width, the mobility weights, and the
 // messages for bad input.
@@ -11,6 +12,7 @@
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "rupture/dynamic/capillary_references.hpp"
 #include "rupture/dynamic/dynamic_bridge.hpp"
 #include "rupture/young_laplace_bridge.hpp"
 
@@ -134,6 +136,52 @@ TEST(DynamicBridge, SquaredMobilityWeightKeepsMoreOfTheSharpVolume) {
   }
   EXPECT_LT(r[1].volume_drift, 0.6 * r[0].volume_drift) << r[1].volume_drift << " vs " << r[0].volume_drift;
   EXPECT_GT(r[1].rupture_distance, r[0].rupture_distance);
+}
+
+// Rung 2 (coarse): a drop of a = 0.35 with a P2 shape (d0 = 0.1) on 24 cells, eps = 2 dr. Its pole
+// first comes down to its lowest at half Rayleigh's period; 25 % is eps / a = 0.24, the size of the
+// diffuse-interface error in omega ~ sigma^(1/2) at this resolution (-11 % measured).
+TEST(DynamicBridge, DropOscillatesAtRayleighsFrequency) {
+  FlowCase c = static_drop(24);
+  c.flow.ca = 0.01;
+  c.flow.we = 1.0;
+  c.flow.diffusion_length = 0.002;
+  c.grid.cahn = 2.0;
+  c.liquid = sphere_drop(0.35, -0.5, 0.1);
+  const double omega = drop_oscillation_frequency(2, 0.35, c.flow.we, c.flow.we * c.flow.density_ratio, 1.0);
+  DynamicBridge b(c);
+  double lowest = 1e300, t_lowest = 0.0;
+  while (b.state().time < 0.8 * std::acos(-1.0) / omega * 2.0) {
+    b.step();
+    const FlowSnapshot s = b.snapshot();
+    double pole = 0.0;  // where phi crosses 0 up the axis column (linear interpolation)
+    for (int j = 1; j < s.nz; ++j) {
+      const double p0 = s.phi[(j - 1) * s.nr], p1 = s.phi[j * s.nr];
+      if (p0 > 0.0 && p1 <= 0.0) pole = s.z[(j - 1) * s.nr] + (s.z[j * s.nr] - s.z[(j - 1) * s.nr]) * p0 / (p0 - p1);
+    }
+    if (pole < lowest) lowest = pole, t_lowest = s.state.time;
+  }
+  EXPECT_NEAR(std::acos(-1.0) / t_lowest, omega, 0.25 * omega);
+}
+
+// Rung 3 (coarse): a thread of radius 0.2 with a sinusoidal neck (k a = 0.7, d0 = 0.02) between two
+// mirror planes, nr = 24, eps = 2 dr, pinches off before twice the linear break-up time.
+TEST(DynamicBridge, LiquidThreadPinchesOff) {
+  const double a = 0.2, ka = 0.7, k = ka / a, gap = pi / k, r_out = 3.0 * a;
+  FlowCase c = static_drop(24);
+  c.gap = gap;
+  c.grid.r_out = r_out;
+  c.grid.nz = static_cast<int>(std::lround(24 * gap / r_out));
+  c.flow.ca = 0.01;
+  c.flow.we = 1.0;
+  c.flow.diffusion_length = 0.002;
+  c.grid.cahn = 2.0;
+  c.liquid = liquid_thread(a, 0.02, k);
+  const double rate = viscous_thread_growth_rate(ka, a, c.flow.we, c.flow.ca, 1.0);
+  const double t_linear = std::acosh(1.0 / 0.02) / rate;
+  DynamicBridge b(c);
+  while (!b.ruptured() && b.state().time < 2.0 * t_linear) b.step();
+  EXPECT_TRUE(b.ruptured()) << "t = " << b.state().time << ", linear break-up " << t_linear;
 }
 
 // A column of liquid hanging from the upper wall with gas between it and the lower wall: cut if the
