@@ -134,6 +134,7 @@ TEST(DynamicBridge, SquaredMobilityWeightKeepsMoreOfTheSharpVolume) {
     c.grid.mobility_weight = w;
     r[k++] = stretch_to_rupture(c);
   }
+  // 0.6: "most of it" with room for grid noise around the measured 0.42
   EXPECT_LT(r[1].volume_drift, 0.6 * r[0].volume_drift) << r[1].volume_drift << " vs " << r[0].volume_drift;
   EXPECT_GT(r[1].rupture_distance, r[0].rupture_distance);
 }
