@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/convergence.hpp"
 #include "framework/scene.hpp"
 #include "rupture/dynamic/capillary_references.hpp"
 #include "scenes/dynamic_ladder.hpp"
@@ -69,6 +70,14 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
 
 std::string name(const OscRun& r) { return fmt::format("n{}-cfl{}", r.n, r.cfl); }
 
+// The relative tolerance on Lamb's rate: the boundary-layer corrections O((nu / (omega a^2))^(1/2)),
+// doubled for the gas's share.
+double damping_tolerance() { return 2.0 * std::sqrt(kCa / kWe / (omega_rayleigh() * kRadius * kRadius)); }
+std::string damping_reason() {
+  return fmt::format("boundary-layer corrections are O((nu / (omega a^2))^(1/2)) = {:.3f}, doubled for the gas's share",
+                     damping_tolerance() / 2);
+}
+
 // eps = 2 dr, so that the tanh profile is resolved (rungs 3 and 4 need it), on n = 24 / 36 / 54
 // (ratio 1.5) at the default step: the frequency's order and Richardson limit, and the damping.
 void resolved_interface(SceneContext& ctx, double t_end) {
@@ -84,15 +93,12 @@ void resolved_interface(SceneContext& ctx, double t_end) {
               "fitted / linear theory", true, false,
               {{"omega / omega_Rayleigh", "resolved-interface.csv", "n (cells per R)", "omega / omega_Rayleigh (-)", "points"},
                {"gamma / gamma_Lamb", "resolved-interface.csv", "n (cells per R)", "gamma / gamma_Lamb (-)", "points"}}});
-  const double q = (rw[0] - rw[1]) / (rw[1] - rw[2]);
-  const double order = std::log(std::abs(q)) / std::log(1.5);
-  const double limit = q > 1.0 ? rw[2] + (rw[2] - rw[1]) / (std::pow(1.5, order) - 1.0) : rw[2];
-  ctx.check_close("frequency with eps = 2 dr: Richardson limit of n = 24 / 36 / 54", 1.0, limit,
+  const Convergence c = richardson(rw[0], rw[1], rw[2], 1.5);
+  ctx.check_close("frequency with eps = 2 dr: Richardson limit of n = 24 / 36 / 54", 1.0, c.limit,
                   {0.0, kAmplitude * kAmplitude},
                   "omega / omega_Rayleigh: the O(d0^2) finite-amplitude shift once the O(eps / a) error is extrapolated out");
-  const double tol_g = 2.0 * std::sqrt(kCa / kWe / (w * kRadius * kRadius));
-  ctx.check_close("damping with eps = 2 dr, n = 54, cfl = 0.25", 1.0, rg[2], {0.0, tol_g},
-                  "gamma / gamma_Lamb: boundary-layer corrections O((nu / (omega a^2))^(1/2)), doubled for the gas's share");
+  ctx.check_close("damping with eps = 2 dr, n = 54, cfl = 0.25", 1.0, rg[2], {0.0, damping_tolerance()},
+                  "gamma / gamma_Lamb: " + damping_reason());
   ctx.we_got(fmt::format(
       "With eps = 2 dr on n = {} / {} / {}: omega / omega_Rayleigh {:.4f} / {:.4f} / {:.4f} (ratio of differences {:.2f}, "
       "observed order {:.2f}, Richardson {:.4f}); gamma / gamma_Lamb {:.2f} / {:.2f} / {:.2f}; volume {:.2f} / {:.2f} / "
@@ -102,7 +108,7 @@ void resolved_interface(SceneContext& ctx, double t_end) {
       "mostly the interfacial drag of the linearized double well (probed outside the report on n = 64: 1.51 x at cfl "
       "0.25, 1.33 x at 0.125, and 1.15 x with the double well fully linearized, s = f'', a scheme that is not robust: "
       "with it the CLI's 16 x 11 test bridge ruptured within its first 20 steps).",
-      n[0], n[1], n[2], rw[0], rw[1], rw[2], q, order, limit, rg[0], rg[1], rg[2], rd[0], rd[1], rd[2]));
+      n[0], n[1], n[2], rw[0], rw[1], rw[2], c.q, c.order, c.limit, rg[0], rg[1], rg[2], rd[0], rd[1], rd[2]));
 }
 
 void run(SceneContext& ctx) {
@@ -192,9 +198,8 @@ void run(SceneContext& ctx) {
                             "the O(d0^2) finite-amplitude shift";
   ctx.check_close("frequency, n = 32, cfl = 0.25 (default)", w, grids[1].fit.omega, {0.0, tol32}, why_w);
   ctx.check_close("frequency, n = 24, extrapolated to dt -> 0", w, w0, {0.0, tol24}, why_w);
-  const double tol_g = 2.0 * std::sqrt(kCa / kWe / (w * kRadius * kRadius));
-  const std::string why_g = fmt::format("Lamb's rate is the leading term for weak viscosity; boundary-layer corrections are "
-                                        "O((nu / (omega a^2))^(1/2)) = {:.3f}, doubled for the gas's share", tol_g / 2);
+  const double tol_g = damping_tolerance();
+  const std::string why_g = "Lamb's rate is the leading term for weak viscosity; " + damping_reason();
   ctx.check_close("damping, n = 32, cfl = 0.25 (default)", g, grids[1].fit.gamma, {0.0, tol_g}, why_g);
   ctx.check_close("damping, n = 24, extrapolated to dt -> 0", g, g0, {0.0, tol_g}, why_g);
   ctx.check_close("observed order of the time-step error in the damping", 1.0, order, {0.3, 0.0},

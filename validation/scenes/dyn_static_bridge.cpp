@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framework/convergence.hpp"
 #include "framework/scene.hpp"
 #include "rupture/dynamic/dynamic_bridge.hpp"
 #include "rupture/young_laplace_bridge.hpp"
@@ -57,16 +58,12 @@ std::string profile_resolution(SceneContext& ctx) {
   for (double c : cahns) p_cahn.push_back(hold(k, 54, c).pressure);
   const std::vector<int> grids{36, 54, 81};
   std::vector<double> p2;
-  for (int n : grids) p2.push_back(n == 54 ? p_cahn[2] : hold(k, n, 2.0).pressure);
-  const double q = (p2[0] - p2[1]) / (p2[1] - p2[2]);
-  const double order = std::log(std::abs(q)) / std::log(1.5);
-  const bool monotone = q > 1.0;
-  const double e = monotone ? (p2[2] - p2[1]) / (std::pow(1.5, order) - 1.0) : 0.0;
-  const double extrapolated = p2[2] + e, gci = 1.25 * std::abs(e) / p2[2];
-  ctx.check_true("pressure, theta 30/30, eps = 2 dr: monotone convergence on 36 / 54 / 81 columns", "> 1", q, monotone,
+  for (int n : grids) p2.push_back(n == 54 ? p_cahn[2] : hold(k, n, 2.0).pressure);  // 54 with eps = 2 dr: run above
+  const Convergence c = richardson(p2[0], p2[1], p2[2], 1.5);
+  ctx.check_true("pressure, theta 30/30, eps = 2 dr: monotone convergence on 36 / 54 / 81 columns", "> 1", c.q, c.monotone,
                  "Richardson extrapolation needs monotone convergence");
   ctx.check_close("pressure, theta 30/30: Richardson estimate of the sharp-interface limit (eps = 2 dr -> 0)", p_yl,
-                  extrapolated, wp::core::Tolerance{0.0, gci},
+                  c.limit, wp::core::Tolerance{0.0, c.gci},
                   "the sequence's own grid convergence index (Roache, factor of safety 1.25)");
   ctx.write_csv("dyn-static-bridge-resolution.csv", {{"eps / dr (-)", cahns}, {"P on 54 columns (-)", p_cahn},
                                                     {"columns (-)", {36.0, 54.0, 81.0}}, {"P with eps = 2 dr (-)", p2}});
@@ -74,7 +71,7 @@ std::string profile_resolution(SceneContext& ctx) {
                      "with eps = 2 dr on 36 / 54 / 81 columns P = {} (ratio of differences {:.2f}, observed order {:.2f}, "
                      "Richardson P = {:.4f}, GCI {:.1f} %). ",
                      p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
-                     fmt::format("{:.4f}", fmt::join(p2, " / ")), q, order, extrapolated, 100.0 * gci);
+                     fmt::format("{:.4f}", fmt::join(p2, " / ")), c.q, c.order, c.limit, 100.0 * c.gci);
 }
 
 void run(SceneContext& ctx) {

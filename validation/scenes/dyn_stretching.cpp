@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "framework/convergence.hpp"
 #include "framework/scene.hpp"
 #include "rupture/dynamic/dynamic_bridge.hpp"
 #include "rupture/young_laplace_bridge.hpp"
@@ -114,8 +115,7 @@ void slow_stretching(SceneContext& ctx) {
 // differences, the observed order and (if monotone) the Richardson estimate with Roache's GCI.
 struct GridSeries {
   std::vector<double> s, cells, secs, steps, drift;
-  double q = 0.0, order = 0.0, extrapolated = 0.0, gci = 0.0;
-  bool monotone = false;
+  Convergence conv;
 };
 
 // eps_fixed > 0: the interface width eps / R held fixed (the same diffuse-interface model on every
@@ -128,14 +128,7 @@ GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s
     g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
     g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
   }
-  g.q = (g.s[0] - g.s[1]) / (g.s[1] - g.s[2]);
-  g.order = std::log(std::abs(g.q)) / std::log(1.5);
-  g.monotone = g.q > 1.0;
-  if (g.monotone) {
-    const double e = (g.s[2] - g.s[1]) / (std::pow(1.5, g.order) - 1.0);
-    g.extrapolated = g.s[2] + e;
-    g.gci = 1.25 * std::abs(e) / g.s[2];  // Roache's grid convergence index of the finest grid, factor of safety 1.25
-  }
+  g.conv = richardson(g.s[0], g.s[1], g.s[2], 1.5);
   return g;
 }
 
@@ -143,9 +136,9 @@ std::string describe(const GridSeries& g) {
   return fmt::format("on {:.0f} / {:.0f} / {:.0f} cells: S* = {:.4f} / {:.4f} / {:.4f}, sharp-volume drift {:.3f} / {:.3f} / "
                      "{:.3f}; ratio of successive differences {:.2f}, observed order {:.2f}{}; wall time {:.1f} / {:.1f} / "
                      "{:.1f} s for {:.0f} / {:.0f} / {:.0f} steps",
-                     g.cells[0], g.cells[1], g.cells[2], g.s[0], g.s[1], g.s[2], g.drift[0], g.drift[1], g.drift[2], g.q,
-                     g.order,
-                     g.monotone ? fmt::format(", Richardson S* = {:.4f} (GCI {:.1f} %)", g.extrapolated, 100.0 * g.gci)
+                     g.cells[0], g.cells[1], g.cells[2], g.s[0], g.s[1], g.s[2], g.drift[0], g.drift[1], g.drift[2], g.conv.q,
+                     g.conv.order,
+                     g.conv.monotone ? fmt::format(", Richardson S* = {:.4f} (GCI {:.1f} %)", g.conv.limit, 100.0 * g.conv.gci)
                                 : std::string(" (not monotone: no Richardson estimate)"),
                      g.secs[0], g.secs[1], g.secs[2], g.steps[0], g.steps[1], g.steps[2]);
 }
@@ -161,7 +154,7 @@ void grid_study(SceneContext& ctx) {
   // The sharp-interface limit: eps = dr on 32 x 21 and the coarse and medium presets.
   const GridSeries sharp = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance);
   std::vector<double> err;
-  for (double v : fixed.s) err.push_back(std::abs(v - fixed.extrapolated));
+  for (double v : fixed.s) err.push_back(std::abs(v - fixed.conv.limit));
   ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
                                        {"steps (-)", fixed.steps}, {"volume drift (-)", fixed.drift},
                                        {"|S* - S*_Richardson| (-)", err}});
@@ -174,12 +167,13 @@ void grid_study(SceneContext& ctx) {
               false,
               {{"eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "cells (-)", "S* (-)", "points"},
                {"eps = dr", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"}}});
-  ctx.check_true("S* converges monotonically under refinement at fixed eps (ratio of differences > 1)", "> 1", fixed.q,
-                 fixed.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
-  ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.order, fixed.order >= 1.0 && fixed.order <= 2.0,
+  ctx.check_true("S* converges monotonically under refinement at fixed eps (ratio of differences > 1)", "> 1", fixed.conv.q,
+                 fixed.conv.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
+  ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.conv.order,
+                 fixed.conv.order >= 1.0 && fixed.conv.order <= 2.0,
                  "the scheme's formal orders: second order in space (first at limited extrema), first order in time with "
                  "dt ~ h^1.5 (capillary limit), so the observed order of S* lies between 1 and 2");
-  ctx.check_true("S* converges as eps = dr falls with the grid (sharp-interface limit)", "> 1", sharp.q, sharp.monotone,
+  ctx.check_true("S* converges as eps = dr falls with the grid (sharp-interface limit)", "> 1", sharp.conv.q, sharp.conv.monotone,
                  "the model's own limit: without it S* depends on the interface width");
   const double medium_secs = sharp.secs[2];
   ctx.check_true("medium-grid (72 x 48) rupture run at Ca = 0.01 under 30 s", "< 30 s", medium_secs, medium_secs < 30.0,
