@@ -40,6 +40,7 @@ struct DynamicArgs {
   double diffusion_length = dyn::FlowParams{}.diffusion_length;
   std::string mobility_weight = "w";
   std::string viscous = "explicit";
+  std::string volume_constraint = "shift";
   double initial_separation = 0.0;
   bool initial_separation_given = false;
   std::string snapshots, vtk;
@@ -76,6 +77,13 @@ dyn::ViscousScheme parse_viscous(const std::string& text) {
   if (text == "explicit") return dyn::ViscousScheme::explicit_euler;
   if (text == "implicit") return dyn::ViscousScheme::implicit_euler;
   throw core::InputError("viscous: '" + text + "' is not explicit or implicit");
+}
+
+// none | shift: whether the sharp volume is held (see dyn::VolumeConstraint).
+dyn::VolumeConstraint parse_volume_constraint(const std::string& text) {
+  if (text == "none") return dyn::VolumeConstraint::none;
+  if (text == "shift") return dyn::VolumeConstraint::interface_shift;
+  throw core::InputError("volume_constraint: '" + text + "' is not none or shift");
 }
 
 // Gap values in (s0, max_separation], ascending.
@@ -130,6 +138,7 @@ void run(const DynamicArgs& a) {
   grid.cahn = a.interface_cells;
   grid.mobility_weight = parse_mobility_weight(a.mobility_weight);
   grid.viscous = parse_viscous(a.viscous);
+  grid.volume = parse_volume_constraint(a.volume_constraint);
   core::require_range("progress_every", a.progress_every, 1.0, 1e9);
 
   rupture::BridgeParams qs_params;
@@ -172,6 +181,7 @@ void run(const DynamicArgs& a) {
   out["diffusion_length"] = flow.diffusion_length;
   out["mobility_weight"] = a.mobility_weight;
   out["viscous"] = a.viscous;
+  out["volume_constraint"] = a.volume_constraint;
   out["initial_separation"] = s0;
   out["quasi_static_rupture_distance"] = qs.rupture_distance;
   out["quasi_static_transfer_fraction"] = qs.transfer_fraction;
@@ -179,7 +189,7 @@ void run(const DynamicArgs& a) {
   out["transfer_fraction"] = r.transfer_fraction;
   out["neck_z"] = r.neck_z;
   out["volume_drift"] = r.volume_drift;
-  out["conserved_drift"] = r.conserved_drift;
+  out["integral_drift"] = r.integral_drift;
   out["cells"] = r.cells;
   out["steps"] = r.steps;
   out["wall_seconds"] = wall;
@@ -220,6 +230,9 @@ void add_bridge_dynamic(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--viscous", a->viscous,
                   "explicit or implicit viscous term (implicit drops the viscous step limit: for We << Ca)")
+      ->capture_default_str();
+  sub->add_option("--volume-constraint", a->volume_constraint,
+                  "none or shift: hold the sharp (phi > 0) volume by a uniform normal shift of the interface every step")
       ->capture_default_str();
   auto* s0 = sub->add_option("--initial-separation", a->initial_separation,
                              "Starting gap S0 / R, (0, quasi-static S*); default 0.8 x the quasi-static rupture distance");

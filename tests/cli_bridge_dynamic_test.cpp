@@ -52,6 +52,7 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   expect_bad("--ca 0.1 --diffusion-length 0", "diffusion_length = 0 is outside the allowed range (0, 1]");
   expect_bad("--ca 0.1 --mobility-weight cubic", "mobility_weight: 'cubic' is not constant, w or w2");
   expect_bad("--ca 0.1 --viscous crank-nicolson", "viscous: 'crank-nicolson' is not explicit or implicit");
+  expect_bad("--ca 0.1 --volume-constraint lagrange", "volume_constraint: 'lagrange' is not none or shift");
   // The solver's own parameters are validated by its constructors (same exit status).
   expect_bad_prefix("--ca 0.1 --grid 16 --density-ratio 2", "density_ratio = 2 is outside the allowed range");
   expect_bad_prefix("--ca 0.1 --grid 16 --viscosity-ratio 0", "viscosity_ratio = 0 is outside the allowed range");
@@ -62,8 +63,8 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   EXPECT_NE(r.out.find("--ca is required"), std::string::npos) << r.out;
 }
 
-// The interface, mobility and viscous options reach the solver: echoed in the JSON, and the first
-// two move S*. The implicit viscous term at the water Weber number (capillary-limited steps, as the
+// The interface, mobility, volume-constraint and viscous options reach the solver: echoed in the
+// JSON, and the first three move S*. The implicit viscous term at the water Weber number (capillary-limited steps, as the
 // explicit one) gives nearly the same S* (measured: 1e-4 apart on 32 x 21 cells).
 TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
   auto run = [](const std::string& extra) {
@@ -78,6 +79,10 @@ TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
   EXPECT_EQ(other["diffusion_length"].get<double>(), 0.2);
   EXPECT_EQ(other["mobility_weight"].get<std::string>(), "constant");
   EXPECT_NE(base["rupture_distance"].get<double>(), other["rupture_distance"].get<double>());
+  const auto unheld = run("--volume-constraint none");
+  EXPECT_EQ(unheld["volume_constraint"].get<std::string>(), "none");
+  EXPECT_LT(unheld["integral_drift"].get<double>(), 1e-8);  // Cahn-Hilliard alone: the integral of phi is kept
+  EXPECT_NE(unheld["rupture_distance"].get<double>(), base["rupture_distance"].get<double>());
   const auto implicit = run("--viscous implicit");
   EXPECT_EQ(implicit["viscous"].get<std::string>(), "implicit");
   EXPECT_NEAR(implicit["rupture_distance"].get<double>(), base["rupture_distance"].get<double>(),
@@ -85,9 +90,8 @@ TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
 }
 
 // A real run on a 16 x 11 grid at Ca 0.1 (under 0.1 s in Release, so it runs under the
-// sanitizers too): it ruptures past its start, conserves the integral of (1 + phi) / 2 to
-// round-off, and its VTK files are read by VTK. (The sharp, phi > 0, volume is not yet held to
-// the 0.5 %: the dyn-slow-stretching scene records that failing check.)
+// sanitizers too): it ruptures past its start, holds the sharp (phi > 0) volume, and its VTK
+// files are read by VTK.
 
 TEST(BridgeDynamicCli, TinyRunRupturesAndWritesVtk) {
   const auto dir = std::filesystem::temp_directory_path() / "wp_bridge_dynamic_test";
@@ -98,7 +102,7 @@ TEST(BridgeDynamicCli, TinyRunRupturesAndWritesVtk) {
   const auto brace = r.out.find("{\n");  // progress lines on stderr come first
   ASSERT_NE(brace, std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(r.out.substr(brace));
-  for (const char* key : {"rupture_distance", "transfer_fraction", "volume_drift", "conserved_drift", "cells", "steps", "wall_seconds", "we",
+  for (const char* key : {"rupture_distance", "transfer_fraction", "volume_drift", "integral_drift", "volume_constraint", "cells", "steps", "wall_seconds", "we",
                           "ca", "bond", "density_ratio", "viscosity_ratio", "initial_separation", "quasi_static_rupture_distance", "vtk_files"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["cells"].get<int>(), 16 * 11);
@@ -107,8 +111,8 @@ TEST(BridgeDynamicCli, TinyRunRupturesAndWritesVtk) {
   EXPECT_NEAR(j["we"].get<double>(), 723.8, 0.1);
   EXPECT_NEAR(j["initial_separation"].get<double>(), 0.8 * j["quasi_static_rupture_distance"].get<double>(), 1e-12);
   EXPECT_GT(j["rupture_distance"].get<double>(), j["initial_separation"].get<double>());
-  EXPECT_LT(j["conserved_drift"].get<double>(), 1e-8);
-  EXPECT_GE(j["volume_drift"].get<double>(), 0.0);
+  EXPECT_LT(j["volume_drift"].get<double>(), 1e-4);  // held by the default volume constraint (see its unit test)
+  EXPECT_EQ(j["volume_constraint"].get<std::string>(), "shift");
   const double f = j["transfer_fraction"].get<double>();
   EXPECT_TRUE(f > 0.0 && f < 1.0) << f;
   EXPECT_GT(j["steps"].get<long>(), 0);

@@ -24,6 +24,7 @@ struct OscRun {
   double cfl = 0.0;
   DampedOscillation fit;
   double drift = 0.0, wall = 0.0;
+  double put_back = 0.0;  // the liquid the volume constraint put back: the change of integral (1 + phi) / 2
   long steps = 0;
   std::vector<double> t, d;
 };
@@ -50,7 +51,7 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
   OscRun r;
   r.n = n;
   r.cfl = cfl;
-  const double v0 = b.state().sharp_volume, every = t_end / 400;
+  const double v0 = b.state().sharp_volume, l0 = b.state().liquid_volume, every = t_end / 400;
   double next = 0.0;
   while (b.state().time < t_end) {
     if (b.state().time >= next) {
@@ -63,6 +64,7 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
   }
   r.fit = fit_damped_oscillation(r.t, r.d, omega_rayleigh(), gamma_lamb());
   r.drift = b.state().sharp_volume / v0 - 1.0;
+  r.put_back = b.state().liquid_volume / l0 - 1.0;
   r.steps = b.state().step;
   r.wall = seconds_since(t0);
   return r;
@@ -189,9 +191,12 @@ void run(SceneContext& ctx) {
       "the diffuse interface, which two or three cells resolve poorly; that is the suspect.) "
       "The frequency extrapolated to dt -> 0 is {} off Rayleigh's: "
       "the lower surface tension of the unrelaxed eps = dr profile (rung 1: about -8 % in the Laplace jump, -4 % in omega) and "
-      "the finite amplitude lower it. The sharp volume drifts by {} over the run on n = 32 (mobility l_d^2 / Ca = 4e-4 at "
-      "this Ca: the drop dissolves slowly into the gas).",
-      grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].drift)));
+      "the finite amplitude lower it. The sharp volume changes by {} over the run on n = 32, held by the volume constraint, "
+      "which puts back {} of the liquid (mobility l_d^2 / Ca = 4e-4 at this Ca: the Cahn-Hilliard step dissolves the drop "
+      "slowly into the gas). Without the constraint the drop shrank by 1.0 % and omega ~ a^(-3/2) rose by 0.5 % (12.94 "
+      "on n = 32 in the report at commit 8d81d20): that shrinkage had hidden part of the frequency error.",
+      grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].drift),
+      pc(grids[1].put_back)));
 
   const double tol32 = 1.0 / (2 * 32 * kRadius) + kAmplitude * kAmplitude, tol24 = 1.0 / (2 * 24 * kRadius) + kAmplitude * kAmplitude;
   const std::string why_w = "omega ~ sigma^(1/2): half the O(eps / a) diffuse-interface error of the capillary pressure, plus "
@@ -204,7 +209,8 @@ void run(SceneContext& ctx) {
   ctx.check_close("damping, n = 24, extrapolated to dt -> 0", g, g0, {0.0, tol_g}, why_g);
   ctx.check_close("observed order of the time-step error in the damping", 1.0, order, {0.3, 0.0},
                   "the projection / Cahn-Hilliard splitting is first order in dt");
-  ctx.check_close("sharp volume kept, n = 32, t = 1", 0.0, grids[1].drift, {0.005, 0.0}, "issue 6: volume drift under 0.5 %");
+  ctx.check_close("sharp volume kept, n = 32, t = 1", 0.0, grids[1].drift, {0.005, 0.0},
+                  "issue 6: volume drift under 0.5 % (held by the volume constraint, which put back " + pc(grids[1].put_back) + ")");
   resolved_interface(ctx, t_end);
 }
 

@@ -24,8 +24,9 @@ struct DropRun {
   double error_current = 0.0;  // p / (2 / a_s) - 1, a_s of the current sharp volume
   double pressure = 0.0, laplace_current = 0.0;  // mean liquid p and 2 / a_s (sigma / R)
   double max_speed = 0.0, kinetic_energy = 0.0, drift = 0.0, wall = 0.0;
+  double put_back = 0.0;  // the liquid the volume constraint put back: the change of integral (1 + phi) / 2
   long steps = 0;
-  std::vector<double> t, speed_t, drift_t;
+  std::vector<double> t, speed_t, drift_t, put_back_t;
 };
 
 DropRun run_drop(int n, double diffusion_length, double cahn) {
@@ -40,7 +41,7 @@ DropRun run_drop(int n, double diffusion_length, double cahn) {
   r.n = n;
   r.diffusion_length = diffusion_length;
   r.cahn = cahn;
-  const double v0 = b.state().sharp_volume;
+  const double v0 = b.state().sharp_volume, l0 = b.state().liquid_volume;
   while (b.state().time < kEndTime) {
     b.step(kEndTime);
     const FlowState s = b.state();
@@ -48,6 +49,7 @@ DropRun run_drop(int n, double diffusion_length, double cahn) {
       r.t.push_back(s.time);
       r.speed_t.push_back(s.max_speed);
       r.drift_t.push_back(s.sharp_volume / v0 - 1.0);
+      r.put_back_t.push_back(s.liquid_volume / l0 - 1.0);
     }
   }
   const FlowState s = b.state();
@@ -59,6 +61,7 @@ DropRun run_drop(int n, double diffusion_length, double cahn) {
   r.max_speed = s.max_speed;
   r.kinetic_energy = s.kinetic_energy;
   r.drift = s.sharp_volume / v0 - 1.0;
+  r.put_back = s.liquid_volume / l0 - 1.0;
   r.steps = s.step;
   r.wall = seconds_since(t0);
   return r;
@@ -77,12 +80,12 @@ void run(SceneContext& ctx) {
   std::vector<Column> cols{{"n (cells per R)", ns}, {"dr (R)", dr}, {"eps / a (-)", eps_a}};
   std::vector<std::vector<DropRun>> runs(lds.size());
   for (std::size_t l = 0; l < lds.size(); ++l) {
-    std::vector<double> en, ec, um, ke, dv, wall;
+    std::vector<double> en, ec, um, ke, dv, pb, wall;
     for (int n : grids) {
       runs[l].push_back(run_drop(n, lds[l], 1.0));
       const DropRun& r = runs[l].back();
       en.push_back(100 * r.error_nominal), ec.push_back(100 * r.error_current), um.push_back(r.max_speed);
-      ke.push_back(r.kinetic_energy), dv.push_back(100 * r.drift), wall.push_back(r.wall);
+      ke.push_back(r.kinetic_energy), dv.push_back(100 * r.drift), pb.push_back(100 * r.put_back), wall.push_back(r.wall);
     }
     const std::string L = label(lds[l]);
     cols.push_back({"Laplace error vs 2/a " + L + " (%)", en});
@@ -90,15 +93,18 @@ void run(SceneContext& ctx) {
     cols.push_back({"max |u| " + L + " (v)", um});
     cols.push_back({"kinetic energy " + L + " (rho_l v^2 R^3)", ke});
     cols.push_back({"sharp volume drift " + L + " (%)", dv});
+    cols.push_back({"liquid put back " + L + " (%)", pb});
     cols.push_back({"wall time " + L + " (s)", wall});
   }
   ctx.write_csv("grid.csv", cols);
   // the history at n = 32 (index 2 of both sweeps)
   for (std::size_t l = 0; l < lds.size(); ++l) {
     const DropRun& r = runs[l][2];
-    std::vector<double> dv;
+    std::vector<double> dv, pb;
     for (double d : r.drift_t) dv.push_back(100 * d);
-    ctx.write_csv(fmt::format("history-ld{}.csv", l), {{"t (R/v)", r.t}, {"max |u| (v)", r.speed_t}, {"sharp volume drift (%)", dv}});
+    for (double d : r.put_back_t) pb.push_back(100 * d);
+    ctx.write_csv(fmt::format("history-ld{}.csv", l),
+                  {{"t (R/v)", r.t}, {"max |u| (v)", r.speed_t}, {"sharp volume drift (%)", dv}, {"liquid put back (%)", pb}});
   }
   // the interface width at n = 32, l_d = 0.002
   const std::vector<double> cahns{1.0, 1.5, 2.0, 3.0};
@@ -124,9 +130,12 @@ void run(SceneContext& ctx) {
               "kinetic energy / (rho_l v^2 R^3)", true, true,
               {{"default l_d", "grid.csv", "n (cells per R)", "kinetic energy " + Ld + " (rho_l v^2 R^3)", "line"},
                {"l_d 0.002", "grid.csv", "n (cells per R)", "kinetic energy " + Ls + " (rho_l v^2 R^3)", "line"}}});
-  ctx.figure({"volume.png", "Static drop: sharp (phi > 0) volume, n = 32", "t (R/v)", "V_s / V_s(0) - 1 (%)", false, false,
-              {{"default l_d", "history-ld0.csv", "t (R/v)", "sharp volume drift (%)", "line"},
-               {"l_d 0.002", "history-ld1.csv", "t (R/v)", "sharp volume drift (%)", "line"}}});
+  ctx.figure({"volume.png", "Static drop, n = 32: sharp (phi > 0) volume, and the liquid the volume constraint put back", "t (R/v)",
+              "change / V(0) (%)", false, false,
+              {{"sharp volume, default l_d", "history-ld0.csv", "t (R/v)", "sharp volume drift (%)", "line"},
+               {"sharp volume, l_d 0.002", "history-ld1.csv", "t (R/v)", "sharp volume drift (%)", "line"},
+               {"put back, default l_d", "history-ld0.csv", "t (R/v)", "liquid put back (%)", "dashed"},
+               {"put back, l_d 0.002", "history-ld1.csv", "t (R/v)", "liquid put back (%)", "dashed"}}});
   ctx.figure({"cahn.png", "Static drop: Laplace error vs interface width, n = 32, l_d = 0.002", "eps / dr", "p / (2 sigma / a_s) - 1 (%)",
               false, false, {{"n = 32", "cahn.csv", "eps / dr (-)", "Laplace error vs 2/a_s (%)", "points"}}});
 
@@ -137,24 +146,28 @@ void run(SceneContext& ctx) {
   const DropRun &d48 = runs[0][3], &s48 = runs[1][3], &s24 = runs[1][1], &d24 = runs[0][1];
   std::string rows;
   for (std::size_t k = 0; k < grids.size(); ++k)
-    rows += fmt::format("n = {}: default l_d {} (vs 2/a_s {}, volume {}), l_d 0.002 {} (volume {}); max |u| {:.2e} / {:.2e}; ",
+    rows += fmt::format("n = {}: default l_d {} (vs 2/a_s {}, volume {}, put back {}), l_d 0.002 {} (volume {}, put back {}); "
+                        "max |u| {:.2e} / {:.2e}; ",
                         grids[k], pc(runs[0][k].error_nominal), pc(runs[0][k].error_current), pc(runs[0][k].drift),
-                        pc(runs[1][k].error_current), pc(runs[1][k].drift), runs[0][k].max_speed, runs[1][k].max_speed);
+                        pc(runs[0][k].put_back), pc(runs[1][k].error_current), pc(runs[1][k].drift), pc(runs[1][k].put_back),
+                        runs[0][k].max_speed, runs[1][k].max_speed);
   ctx.we_got(fmt::format("The default diffusion length is l_d = {} R. ", ld_default) +
              "Laplace error, sharp-volume drift and max |u| at t = 0.25: " + rows);
   ctx.we_got(fmt::format(
-      "With the default diffusion length the drop dissolves into the gas (the Cahn-Hilliard shrinkage of small drops, "
-      "Yue, Zhou & Feng 2007): its sharp volume falls by {} in 0.25 R/v at n = 48 and keeps falling at a steady rate (volume.png), "
-      "so the mean liquid pressure rises with 2/a of the shrinking drop. Against the initial radius the error looks small "
-      "({} at n = 48) only because that rise cancels part of the real error; against the current radius it is {}.",
-      pc(d48.drift), pc(d48.error_nominal), pc(d48.error_current)));
+      "With the default diffusion length the Cahn-Hilliard step dissolves the drop into the gas (the shrinkage of small "
+      "drops, Yue, Zhou & Feng 2007) at a steady rate: the volume constraint puts back {} of the liquid in 0.25 R/v at "
+      "n = 48 (volume.png), and the sharp volume changes by {}. Without the constraint that liquid is lost, the mean "
+      "pressure rises with 2/a of the shrinking drop and partly cancels the real error against the initial radius "
+      "(report at commit 8d81d20: -1.2 % volume at n = 48). Now the error is {} against the initial radius and {} "
+      "against the current one.",
+      pc(d48.put_back), pc(d48.drift), pc(d48.error_nominal), pc(d48.error_current)));
   ctx.we_got(fmt::format(
       "With l_d = 0.002 the volume holds ({} at n = 48) but the pressure error is {} at n = 48 and it does not fall with the "
       "grid ({} at n = 16, {} at n = 48): with eps tied to dr the initial tanh profile is not the discrete equilibrium profile, "
       "and with this small mobility it never relaxes to it; the discrete surface tension of that profile is off by an amount "
       "that depends on eps / dr, not on dr. At n = 32 the error is {} / {} / {} / {} for eps / dr = 1 / 1.5 / 2 / 3: "
       "a negative part that falls as eps / dr grows plus a positive part that grows with eps / a. With the default l_d the profile relaxes in a few steps and the "
-      "pressure is right to about 1 %, but the volume is lost.",
+      "pressure is right to about 1 %; the Cahn-Hilliard step's loss of volume is put back by the constraint.",
       pc(s48.drift), pc(s48.error_current), pc(runs[1][0].error_current), pc(s48.error_current), pc(wide[0].error_current),
       pc(wide[1].error_current), pc(wide[2].error_current), pc(wide[3].error_current)));
   ctx.we_got(fmt::format("Spurious currents (capillary number Ca_s = mu |u| / sigma = Ca max |u|): {:.1e} (default l_d) and {:.1e} "
@@ -174,9 +187,9 @@ void run(SceneContext& ctx) {
                  fmt::format("{:.2e} vs {:.2e}", s48.max_speed, s24.max_speed), s48.max_speed <= s24.max_speed,
                  "a consistent surface-tension force: the currents are a discretisation error");
   ctx.check_close("sharp volume kept, default l_d, n = 48, t = 0.25", 0.0, d48.drift, {0.005, 0.0},
-                  "issue 6: volume drift under 0.5 %");
+                  "issue 6: volume drift under 0.5 % (held by the volume constraint, which put back " + pc(d48.put_back) + ")");
   ctx.check_close("sharp volume kept, l_d = 0.002, n = 48, t = 0.25", 0.0, s48.drift, {0.005, 0.0},
-                  "issue 6: volume drift under 0.5 %");
+                  "issue 6: volume drift under 0.5 % (held by the volume constraint, which put back " + pc(s48.put_back) + ")");
 }
 
 const SceneInfo kInfo{"dyn-static-drop", "Dynamic bridge ladder 1: static drop, Laplace pressure and spurious currents",

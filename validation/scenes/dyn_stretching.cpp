@@ -33,15 +33,17 @@ void slow_stretching(SceneContext& ctx) {
   std::string got;
   for (const auto& [ti, tj] : std::vector<std::pair<double, double>>{{30, 30}, {30, 50}}) {
     const auto qs = YoungLaplaceBridge(angles(0.1, ti, tj)).rupture();
-    std::vector<double> s, tf, drift, qsv(cas.size(), qs.rupture_distance);
+    std::vector<double> s, tf, drift, put_back, qsv(cas.size(), qs.rupture_distance);
     for (double ca : cas) {
       const Run run = stretch(ti, tj, ca, nr, qs.rupture_distance);
       s.push_back(run.r.rupture_distance), tf.push_back(run.r.transfer_fraction), drift.push_back(run.r.volume_drift);
+      put_back.push_back(run.r.integral_drift);
     }
     const std::string name = fmt::format("theta {:.0f}/{:.0f}", ti, tj);
     cols.push_back({"S* " + name + " (-)", s});
     cols.push_back({"TF_i " + name + " (-)", tf});
     cols.push_back({"volume drift " + name + " (-)", drift});
+    cols.push_back({"liquid put back " + name + " (-)", put_back});
     cols.push_back({"S* quasi-static " + name + " (-)", qsv});
     fig.series.push_back({"NS " + name, "dyn-slow-stretching.csv", "Ca (-)", "S* " + name + " (-)", "points"});
     fig.series.push_back({"Young-Laplace " + name, "dyn-slow-stretching.csv", "Ca (-)", "S* quasi-static " + name + " (-)", "dashed"});
@@ -63,26 +65,27 @@ void slow_stretching(SceneContext& ctx) {
     }
     ctx.check_true("sharp liquid volume drift below 0.5 % up to rupture, " + name, "< 0.005",
                    fmt::format("{:.4f}", fmt::join(drift, " / ")), *std::max_element(drift.begin(), drift.end()) < 0.005,
-                   "issue 6 acceptance");
+                   "issue 6 acceptance; held by the volume constraint, which put back the liquid the Cahn-Hilliard step "
+                   "moved out of phi > 0 (listed on this page)");
     got += fmt::format("{}: quasi-static S* {:.4f}, TF_i {:.3f}; NS on {} x {} cells: S* {} and TF_i {} at Ca = {}; sharp "
-                       "volume drift {}. ",
+                       "volume drift {}, with the volume constraint putting back {} of the liquid. ",
                        name, qs.rupture_distance, qs.transfer_fraction, nr, 2 * nr / 3, f3_list(s),
                        f3_list(tf), fmt::format("{}", fmt::join(cas, " / ")),
-                       f3_list(drift));
+                       fmt::format("{:.1e}", fmt::join(drift, " / ")), f3_list(put_back));
   }
   got += "Finding: for unequal angles the split at the Young-Laplace fold's neck (TF_i 0.875 for 30/50) is not the "
          "low-Ca limit. Past the fold no equilibrium is left and the bridge collapses on its own capillary time at any "
-         "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (probed on 32 x 21: "
-         "0.978 at Ca = 3e-4 and 0.985 at 1e-4, with S* 0.517 and 0.494 against the fold's 0.504). The thesis's FLUENT "
-         "runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). On 48 x 32 the Ca = 1e-3 run gives S* 0.579 "
-         "and TF_j 0.056 (probed outside the report), so the S* agreement on 32 x 21 owes part to the grid (see "
-         "dyn-grid-study: with eps = dr, S* grows under refinement). ";
+         "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (the values above). "
+         "The thesis's FLUENT runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). With eps = dr, S* grows "
+         "under refinement (dyn-grid-study), so an agreement in S* on 32 x 21 cells owes part to the grid. ";
   got += "Finding: the contact lines move only by Cahn-Hilliard diffusion (no slip on the spheres), with the mobility "
          "M = l_d^2 / Ca of a fixed diffusion length. At low Ca that mobility is large, which brings S* to the "
          "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
-         "liquid out of the sharp interface: the integral of (1 + phi) / 2 is conserved, its phi > 0 part is not. "
-         "A smaller mobility pins the contact lines instead (S* grows). A wall relaxation condition with the "
-         "uncompensated Young stress (Qian, Wang & Sheng 2003) would decouple the two; it is not built. ";
+         "liquid out of the sharp interface: the integral of (1 + phi) / 2 is conserved, its phi > 0 part is not "
+         "(5-6 % of the bridge at Ca = 0.01, more at low Ca: the put-back amounts above). The volume constraint "
+         "(VolumeConstraint::interface_shift, the default) puts that liquid back as a uniform normal shift of the "
+         "interface after every step. Without it S* at Ca = 1e-4 fell 4.5 % under the quasi-static value for 30/30 "
+         "(0.574, the report at commit 8d81d20); the lost liquid was the cause. ";
   ctx.write_csv("dyn-slow-stretching.csv", cols);
   ctx.figure(fig);
   ctx.thesis_states("S* rises with Ca and approaches the quasi-static value (0.62 for V = 0.1, theta = 30) for Ca <= 1e-3 "
@@ -95,7 +98,7 @@ void slow_stretching(SceneContext& ctx) {
 // Three grids of ratio 1.5 (as Table 4-3's 5040 / 10800 / 24300 cells): S*, the ratio of successive
 // differences, the observed order and (if monotone) the Richardson estimate with Roache's GCI.
 struct GridSeries {
-  std::vector<double> s, cells, secs, steps, drift;
+  std::vector<double> s, cells, secs, steps, drift, put_back;
   Convergence conv;
 };
 
@@ -108,16 +111,18 @@ GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s
     const Run run = stretch(30, 30, 1e-2, n, s_qs, FlowParams{}.diffusion_length, GridParams{}.mobility_weight, cahn);
     g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
     g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
+    g.put_back.push_back(run.r.integral_drift);
   }
   g.conv = richardson(g.s[0], g.s[1], g.s[2], 1.5);
   return g;
 }
 
 std::string describe(const GridSeries& g) {
-  return fmt::format("on {:.0f} / {:.0f} / {:.0f} cells: S* = {:.4f} / {:.4f} / {:.4f}, sharp-volume drift {:.3f} / {:.3f} / "
-                     "{:.3f}; ratio of successive differences {:.2f}, observed order {:.2f}{}; wall time {:.1f} / {:.1f} / "
+  return fmt::format("on {:.0f} / {:.0f} / {:.0f} cells: S* = {:.4f} / {:.4f} / {:.4f}, sharp-volume drift {:.1e} / {:.1e} / "
+                     "{:.1e} (liquid put back by the volume constraint {:.3f} / {:.3f} / {:.3f}); ratio of successive differences {:.2f}, observed order {:.2f}{}; wall time {:.1f} / {:.1f} / "
                      "{:.1f} s for {:.0f} / {:.0f} / {:.0f} steps",
-                     g.cells[0], g.cells[1], g.cells[2], g.s[0], g.s[1], g.s[2], g.drift[0], g.drift[1], g.drift[2], g.conv.q,
+                     g.cells[0], g.cells[1], g.cells[2], g.s[0], g.s[1], g.s[2], g.drift[0], g.drift[1], g.drift[2], g.put_back[0],
+                     g.put_back[1], g.put_back[2], g.conv.q,
                      g.conv.order,
                      g.conv.monotone ? fmt::format(", Richardson S* = {:.4f} (GCI {:.1f} %)", g.conv.limit, 100.0 * g.conv.gci)
                                 : std::string(" (not monotone: no Richardson estimate)"),
@@ -138,9 +143,9 @@ void grid_study(SceneContext& ctx) {
   for (double v : fixed.s) err.push_back(std::abs(v - fixed.conv.limit));
   ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
                                        {"steps (-)", fixed.steps}, {"volume drift (-)", fixed.drift},
-                                       {"|S* - S*_Richardson| (-)", err}});
+                                       {"liquid put back (-)", fixed.put_back}, {"|S* - S*_Richardson| (-)", err}});
   ctx.write_csv("dyn-grid-study-sharp-limit.csv", {{"cells (-)", sharp.cells}, {"S* (-)", sharp.s}, {"wall seconds (s)", sharp.secs},
-                                                   {"volume drift (-)", sharp.drift}});
+                                                   {"volume drift (-)", sharp.drift}, {"liquid put back (-)", sharp.put_back}});
   ctx.figure({"dyn-grid-study.png", "Grid study at Ca = 0.01 (V = 0.1, theta = 30), eps fixed: S* error against cost",
               "wall seconds", "|S* - Richardson estimate|", true, true,
               {{"NS, eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
@@ -167,12 +172,14 @@ void grid_study(SceneContext& ctx) {
              "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
              "limit does not come: with eps = dr, S* grows as the grid is refined. The doubly degenerate mobility lets "
              "liquid diffuse only inside the interface layer, so the contact line's mobility shrinks with eps and the "
-             "contact lines hold on longer. Scaling M with 1 / eps is not enough (probed outside the report, from S0 = 0.4: "
-             "S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). The sharp-volume drift is a property of the model at a given eps. "
-             "It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 where "
-             "mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the drifts above).");
+             "contact lines hold on longer. Scaling M with 1 / eps is not enough (probed outside the report without the "
+             "volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). The liquid that the "
+             "Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a property of the model at a "
+             "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
+             "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
+             "above). The constraint holds the sharp volume but does not give the sharp-interface limit either.");
   ctx.we_got("Finding: at eps = dr the neck's pinch-off is driven by Cahn-Hilliard diffusion, not only the contact "
-             "lines. Probed outside the report at Ca = 0.01 (the code was not kept): a mobility cut to 1 % farther "
+             "lines. Probed outside the report at Ca = 0.01, without the volume constraint (the code was not kept): a mobility cut to 1 % farther "
              "than l_d from the walls raises S* from 0.730 to 0.955 on 32 x 21 (0.771 to 1.06 on 48 x 32); a mobility "
              "weight truncated at |phi| = 0.95 gives 0.935 on 48 x 32 (drift 1.5 %); a conservative Allen-Cahn "
              "interface (no chemical-potential diffusion, sharpening flux of speed 5 v) keeps the sharp volume within "
@@ -182,17 +189,19 @@ void grid_study(SceneContext& ctx) {
              "the wall-localized mobility loses as much liquid as the default (5.9 %), over its longer run.");
 }
 
-// The contact lines move by Cahn-Hilliard diffusion: S* and the sharp-volume budget against the
-// diffusion length l_d = sqrt(M mu) and the mobility's weight, at Ca = 0.01 on two grids.
+// The contact lines move by Cahn-Hilliard diffusion: S* and the sharp-volume budget (the liquid
+// that the volume constraint puts back) against the diffusion length l_d = sqrt(M mu) and the
+// mobility's weight, at Ca = 0.01 on two grids.
 void contact_line_mobility(SceneContext& ctx) {
   const std::vector<double> lds{0.02, 0.05, 0.1, 0.2};
   const auto qs = YoungLaplaceBridge(angles(0.1, 30, 30)).rupture();
   std::vector<Column> cols{{"l_d (R)", lds}};
   Figure fs{"dyn-contact-line-mobility.png", "S* against the diffusion length (Ca = 0.01, V = 0.1, theta = 30)", "l_d / R", "S* / R",
             true, false, {}};
-  Figure fv{"dyn-contact-line-volume.png", "Sharp-volume drift up to rupture against the diffusion length", "l_d / R",
-            "|V(phi > 0) / V0 - 1|", true, true, {}};
+  Figure fv{"dyn-contact-line-volume.png", "Liquid moved out of phi > 0 up to rupture (put back by the volume constraint)",
+            "l_d / R", "put back / V0", true, true, {}};
   std::string got;
+  double held = 0.0;  // the largest sharp-volume drift of the runs
   const std::vector<std::pair<MobilityWeight, std::string>> weights{
       {MobilityWeight::degenerate_squared, "w^2"}, {MobilityWeight::degenerate, "w"}, {MobilityWeight::constant, "constant"}};
   for (int nr : {32, 48})
@@ -201,7 +210,8 @@ void contact_line_mobility(SceneContext& ctx) {
       for (double ld : lds) {
         try {
           const Run run = stretch(30, 30, 1e-2, nr, qs.rupture_distance, ld, weight);
-          s.push_back(run.r.rupture_distance), drift.push_back(run.r.volume_drift);
+          s.push_back(run.r.rupture_distance), drift.push_back(run.r.integral_drift);
+          held = std::max(held, run.r.volume_drift);
         } catch (const wp::core::SolverError& e) {  // part of the finding: the run and its failure are reported
           s.push_back(std::numeric_limits<double>::quiet_NaN()), drift.push_back(std::numeric_limits<double>::quiet_NaN());
           got += fmt::format("{} x {} mobility {}, l_d = {}: {}. ", nr, 2 * nr / 3, label, ld, e.what());
@@ -210,10 +220,10 @@ void contact_line_mobility(SceneContext& ctx) {
       const std::string name = fmt::format("{} x {} mobility {}", nr, 2 * nr / 3, label);
       const std::string style = weight == GridParams{}.mobility_weight ? "line" : "dashed";
       cols.push_back({"S* " + name + " (-)", s});
-      cols.push_back({"drift " + name + " (-)", drift});
+      cols.push_back({"put back " + name + " (-)", drift});
       fs.series.push_back({name, "dyn-contact-line-mobility.csv", "l_d (R)", "S* " + name + " (-)", style});
-      fv.series.push_back({name, "dyn-contact-line-mobility.csv", "l_d (R)", "drift " + name + " (-)", style});
-      got += fmt::format("{}: S* {} and drift {} for l_d = {}. ", name, f3_list(s),
+      fv.series.push_back({name, "dyn-contact-line-mobility.csv", "l_d (R)", "put back " + name + " (-)", style});
+      got += fmt::format("{}: S* {} and liquid put back {} for l_d = {}. ", name, f3_list(s),
                          f3_list(drift), fmt::format("{}", fmt::join(lds, " / ")));
     }
   ctx.write_csv("dyn-contact-line-mobility.csv", cols);
@@ -224,17 +234,18 @@ void contact_line_mobility(SceneContext& ctx) {
   ctx.thesis_states("The thesis's FLUENT runs move the contact line by the numerical slip of the VOF scheme on a no-slip wall, "
                     "with a static contact angle (4.5.1).");
   ctx.we_got(got + fmt::format("Quasi-static S* {:.4f}. The diffusion length trades contact-line mobility against the "
-                               "liquid kept inside phi > 0: no value gives both on these grids. The weight w = (1 - phi_P^2)"
+                               "liquid that the Cahn-Hilliard step keeps inside phi > 0, and the volume constraint puts "
+                               "back the rest (the largest sharp-volume drift of these runs: {:.1e}). The weight w = (1 - phi_P^2)"
                                "(1 - phi_N^2) lets a halo of dissolved liquid spread into the gas beside the interface (phi "
                                "about -0.97, the liquid's equilibrium bulk shift), and the halo grows as Ca falls (M = l_d^2 / "
-                               "Ca): w^2 stops most of it at the cost of stiffer contact lines (probed on 48 x 32 outside the report: drift "
+                               "Ca): w^2 stops most of it at the cost of stiffer contact lines (probed on 48 x 32 outside the report, without the volume constraint: drift "
                                "1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 / 0.637 / 0.611; on 72 x 48: 0.65 / 0.58 % "
                                "at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), but it blows up where the contact lines are stiffest "
                                "(48 x 32 with l_d = 0.02 above; 16 x 10 cells at Ca = 0.1, We = 720), so w stays the default.",
-                               qs.rupture_distance));
+                               qs.rupture_distance, held));
 }
 
-const SceneInfo kMob{"dyn-contact-line-mobility", "Dynamic solver: S* and volume drift against the contact-line diffusion length", "4.5 (solver sensitivity)"};
+const SceneInfo kMob{"dyn-contact-line-mobility", "Dynamic solver: S* and the liquid moved out of phi > 0 against the contact-line diffusion length", "4.5 (solver sensitivity)"};
 WP_REGISTER_SCENE(kMob, contact_line_mobility);
 const SceneInfo kSlow{"dyn-slow-stretching", "Dynamic solver, rung 5: slow stretching against the quasi-static limit", "Fig. 4-16, 4.5 (solver verification)"};
 WP_REGISTER_SCENE(kSlow, slow_stretching);

@@ -119,11 +119,14 @@ void fig_4_22_26(SceneContext& ctx) {
   ctx.we_got(got + fmt::format("On {} x {} cells, from the Young-Laplace equilibrium at 0.8 of the quasi-static S*, We = {} "
                                "(inertia negligible) with the implicit viscous term.",
                                nr, 2 * nr / 3, ladder::kInertiaFreeWe));
-  ctx.we_got("Finding: every trend the thesis states holds. The split still depends on the angles at Ca = 0.1: TF_j "
-             "0.65 / 0.60 (V = 0.05) and 0.38 / 0.25 (V = 0.1), where the thesis's curves reach their dynamic zone "
-             "near 0.5. For V = 0.1 the difference in TF between 30/40 and 30/50 barely shrinks from Ca = 1e-3 to "
-             "0.1 (0.127 to 0.122), while the difference in S* vanishes. Against the tables (cases 5, 6) this "
-             "reading is close at Ca = 1e-3 and below them at 1e-2 (see tables4-5-6).");
+  ctx.we_got(fmt::format("Finding: at the highest Ca run ({}) the split still depends on the angles: TF_j {:.2f} / {:.2f} "
+                         "(V = 0.05, cases 3 / 4) and {:.2f} / {:.2f} (V = 0.1, cases 5 / 6), where the thesis's curves reach "
+                         "their dynamic zone near 0.5. For V = 0.1 the difference in TF between 30/40 and 30/50 goes from "
+                         "{:.3f} to {:.3f} over the Ca run, and the difference in S* from {:.3f} to {:.3f}. The tables' "
+                         "points (cases 5, 6) are compared in tables4-5-6.",
+                         cas.back(), curves[0].tf.back(), curves[1].tf.back(), curves[2].tf.back(), curves[3].tf.back(),
+                         std::abs(curves[2].tf.front() - curves[3].tf.front()), std::abs(curves[2].tf.back() - curves[3].tf.back()),
+                         std::abs(curves[2].s.front() - curves[3].s.front()), std::abs(curves[2].s.back() - curves[3].s.back())));
 }
 
 const SceneInfo kInfo{"fig4-22-26", "S* and transfer fraction against Ca, unequal angles (cases 3-6)",

@@ -36,7 +36,7 @@ bool ordered(const std::vector<double>& a, const std::vector<double>& b, const s
 void fig_4_27_29(SceneContext& ctx) {
   const std::vector<double> cas = ctx.full() ? std::vector<double>{1e-3, 3e-3, 1e-2, 3e-2, 0.1} : std::vector<double>{1e-3, 1e-2};
   const int nr = ctx.full() ? 48 : 32;
-  std::string got;
+  std::string got, fading;
   for (double tj : {40.0, 50.0}) {
     const std::string pair = fmt::format("30/{:.0f}", tj);
     Figure fs{fmt::format("fig4-27-29-s-30-{:.0f}.png", tj), "Rupture distance against Ca with gravity, " + pair, "Ca", "S* / R",
@@ -75,6 +75,8 @@ void fig_4_27_29(SceneContext& ctx) {
     ctx.check_true("the effect of gravity on S* becomes less significant as Ca rises, " + pair, "smaller at the highest Ca",
                    fmt::format("{:.3f} at Ca {}, {:.3f} at Ca {}", g_lo, cas.front(), g_hi, cas.back()),
                    std::abs(g_hi) < std::abs(g_lo), "thesis 4.9.2.1 (Fig. 4-27)");
+    fading += fmt::format("{}for {} it {} ({:.3f} to {:.3f})", fading.empty() ? "" : "; ", pair,
+                          std::abs(g_hi) < std::abs(g_lo) ? "fades" : "does not fade", g_lo, g_hi);
     ctx.check_true("gravity shifts the TF_j curve up when toward the larger angle, down when toward the smaller, with no "
                    "gravity between, " + pair,
                    "TF_j(toward i) < TF_j(none) < TF_j(toward j) at every Ca",
@@ -90,9 +92,9 @@ void fig_4_27_29(SceneContext& ctx) {
   ctx.we_got(got + fmt::format("At Ca = {} on {} x {} cells, from the Young-Laplace equilibrium (with the same Bo) at 0.8 "
                                "of its quasi-static S*, We = {} (inertia negligible) with the implicit viscous term.",
                                fmt::format("{}", fmt::join(cas, " / ")), nr, 2 * nr / 3, ladder::kInertiaFreeWe));
-  ctx.we_got("Finding: the direction of each gravity effect is the thesis's, for both pairs and at every Ca run. The "
-             "fading of the effect on S* with Ca is not yet seen for 30/50 between Ca = 1e-3 and 1e-2 (0.044 to 0.052 "
-             "on 32 x 21); the fast mode stops at Ca = 1e-2, --full runs up to 0.1.");
+  ctx.we_got(fmt::format("Finding: the effect of gravity on S* (S* toward j less S* toward i) from Ca = {} to {}: {}. The "
+                         "directions of the effects are checked above. The fast mode stops at Ca = 1e-2, --full runs up to 0.1.",
+                         cas.front(), cas.back(), fading));
 }
 
 const SceneInfo kInfo{"fig4-27-29", "S* and transfer fraction against Ca with gravity, unequal angles (Bo = 1)",

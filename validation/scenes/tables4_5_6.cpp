@@ -3,6 +3,7 @@
 // the dynamic solver on two grids (three presets with --full). The Weber number is not stated: two
 // readings are run, Table 4-1's water at R = 1 mm with Ca set by the speed (We = Ca^2 / Oh^2), and
 // inertia negligible (We = 0.01, implicit viscous term).
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -87,6 +88,7 @@ void tables_4_5_6(SceneContext& ctx) {
   const std::string why_low = "as for the water reading, with our spread taken from the water reading's grids (one grid "
                               "is run at this We)";
   std::string got;
+  int lw_cells = 0;
   for (int c = 0; c < 2; ++c) {
     const double tj = c == 0 ? 40.0 : 50.0;
     const double s_qs = YoungLaplaceBridge(angles(0.1, 30, tj)).rupture().rupture_distance;
@@ -101,6 +103,7 @@ void tables_4_5_6(SceneContext& ctx) {
       }
       const ladder::Run lw = ladder::stretch_inertia_free(0.1, 30, tj, ca, low_nr, s_qs);
       const double lw_s = lw.r.rupture_distance, lw_tf = 1.0 - lw.r.transfer_fraction;
+      lw_cells = lw.r.cells;
       const std::string name = fmt::format("case {} (30/{:.0f}), Ca = {}", c + 5, tj, ca);
       const std::string tag = fmt::format("tables4-5-6-case{}-ca{}", c + 5, m == 0 ? "1e-3" : "1e-2");
       ctx.write_csv(tag + ".csv", {{"cells (-)", ns.cells}, {"S* (-)", ns.s}, {"TF_j (-)", ns.tf}, {"wall seconds (s)", ns.secs}});
@@ -146,17 +149,29 @@ void tables_4_5_6(SceneContext& ctx) {
                    "Table 4-1's water at R = 1 mm, Ca set by the speed (We = Ca^2 / Oh^2: 0.072 at Ca = 1e-3, 7.2 at 1e-2), "
                    "and We = 0.01 (the thesis's bound for negligible inertia, 4.7: We < 1e-2) with the implicit viscous term. The interface width is "
                    "eps = dr, whose S* grows under refinement (dyn-grid-study), so our grid spread is large at Ca = 1e-2. ");
-  ctx.we_got("Finding: at Ca = 1e-3 with inertia negligible (We = 0.01) all four values agree with FLUENT within the "
-             "numerical uncertainty: S* 0.587 / 0.539 against 0.596 / 0.560 and TF_j 0.165 / 0.038 against 0.160 / 0.049 "
-             "(30/40 / 30/50, on 32 x 21 cells). Along the water line at Ca = 1e-3 (We = 0.072), S* is 3-4 % higher "
-             "and 30/40 leaves more liquid on its 40 deg sphere (TF_j 0.225). At Ca = 1e-2 the tables lie between the "
-             "two readings: the water line (We = 7.2) carries the bridge 13-17 % past their S* and reverses the order "
-             "of the cases (0.820 against 0.803); We = 0.01 breaks it 9-13 % short and leaves less liquid on the larger "
-             "angle (TF_j 0.27 / 0.10 against 0.40 / 0.20). An intermediate We = 0.072 on 48 x 32 gives S* 0.676 / 0.648 "
-             "and TF_j 0.310 / 0.138 (probed outside the report: `wetparticles bridge-dynamic --volume 0.1 "
-             "--contact-angles-deg 30,40 --ca 0.01 --we 0.072 --grid 48`). So at Ca = 1e-2 the thesis's runs had "
-             "some inertia, or contact lines that moved less freely than ours (FLUENT moves them by the VOF scheme's "
-             "numerical slip at the cell size, ours by Cahn-Hilliard diffusion over l_d = 0.1 R). The literal reading "
+  // [case][Ca]: case 5 (30/40), 6 (30/50); Ca 1e-3, 1e-2
+  auto pair_s = [](const Reading& r, int m) { return fmt::format("{:.3f} / {:.3f}", r.s[0][m], r.s[1][m]); };
+  auto pair_tf = [](const Reading& r, int m) { return fmt::format("{:.3f} / {:.3f}", r.tf[0][m], r.tf[1][m]); };
+  auto pair_pct = [&](const Reading& r, int m) {
+    return fmt::format("{} / {}", pct(r.s[0][m], thesis.s[0][m]), pct(r.s[1][m], thesis.s[1][m]));
+  };
+  bool between = true;  // the tables' S* between the two readings at Ca = 1e-2
+  for (int c = 0; c < 2; ++c)
+    between = between && std::min(low.s[c][1], water.s[c][1]) < thesis.s[c][1] && thesis.s[c][1] < std::max(low.s[c][1], water.s[c][1]);
+  ctx.we_got(fmt::format(
+      "Finding (30/40 / 30/50; the checks above say which values agree within the numerical uncertainty). At Ca = 1e-3 "
+      "with inertia negligible (We = 0.01, {} cells): S* {} against FLUENT's {}, TF_j {} against {}. Along the water line "
+      "at Ca = 1e-3 (We = 0.072): S* {} from the tables, TF_j {}. At Ca = 1e-2 the water line (We = 7.2) gives S* {} "
+      "from the tables (TF_j {}), and We = 0.01 gives {} (TF_j {}), against TF_j {}. {}",
+      lw_cells, pair_s(low, 0), pair_s(thesis, 0), pair_tf(low, 0), pair_tf(thesis, 0), pair_pct(water, 0), pair_tf(water, 0),
+      pair_pct(water, 1), pair_tf(water, 1), pair_pct(low, 1), pair_tf(low, 1), pair_tf(thesis, 1),
+      between ? "The tables' S* lies between the two readings at Ca = 1e-2: the thesis's runs had some inertia, or contact "
+                "lines that moved less freely than ours (FLUENT moves them by the VOF scheme's numerical slip at the cell "
+                "size, ours by Cahn-Hilliard diffusion over l_d = 0.1 R)."
+              : "The tables' S* is not between the two readings at Ca = 1e-2."));
+  ctx.we_got("An intermediate We = 0.072 on 48 x 32 at Ca = 1e-2 gave S* 0.676 / 0.648 and TF_j 0.310 / 0.138 (probed "
+             "outside the report without the volume constraint: `wetparticles bridge-dynamic --volume 0.1 "
+             "--contact-angles-deg 30,40 --ca 0.01 --we 0.072 --grid 48 --volume-constraint none`). The literal reading "
              "(We = 1.4e-5) is out of reach: the capillary-wave step limit costs 27 x the steps of We = 0.01, and the "
              "larger visco-capillary step of Galusinski & Vigneaux grew spurious velocities (about 150 v, probed).");
 }

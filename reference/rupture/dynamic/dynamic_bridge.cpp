@@ -62,13 +62,14 @@ void validate(const FlowCase& c) {
 }
 
 double clip(double phi) { return std::clamp(phi, -1.0, 1.0); }
+constexpr double kSharpClip = 0.999999;  // |phi| cap before atanh in the sharp fraction
 
 }  // namespace
 
 struct DynamicBridge::Impl {
   FlowCase c;
   MappedGrid g;
-  double eps, lambda, mobility, time = 0.0, dt_last = 0.0;
+  double eps, lambda, mobility, time = 0.0, dt_last = 0.0, target_volume = 0.0;
   long steps = 0;
   Field phi, mu, ur, uz, p, rho, visc, work;
   std::vector<double> Ur, Uz;  // volume fluxes through r-faces and z-faces (per radian)
@@ -89,6 +90,7 @@ struct DynamicBridge::Impl {
         const auto k = idx(i, j);
         phi[k] = std::tanh(c.liquid(g.rc()[k], g.zc()[k]) / (std::sqrt(2.0) * eps));
       }
+    target_volume = sharp_volume_and_slope().first;
     set_walls_on_fluxes();
     make_solenoidal();
     chemical_potential();
@@ -352,6 +354,7 @@ struct DynamicBridge::Impl {
     time += dt;
     place(c.gap + c.flow.speed * time);
     cahn_hilliard(dt, vol_old, adv, wet);
+    if (c.grid.volume == VolumeConstraint::interface_shift) hold_sharp_volume();
     update_properties();
     project(dt, vr, vz);
     dt_last = dt;
@@ -409,6 +412,32 @@ struct DynamicBridge::Impl {
         mu[idx(i, j)] = x(2 * (j * nr + i) + 1);
       }
     fill_ghosts(mu, Kind::scalar);
+  }
+
+  // The sharp volume (/ R^3) and its derivative d/d delta under phi += delta (1 - phi^2).
+  std::pair<double, double> sharp_volume_and_slope() const {
+    double v = 0.0, slope = 0.0;
+    for (int j = 0; j < g.nz(); ++j)
+      for (int i = 0; i < g.nr(); ++i) {
+        const auto k = idx(i, j);
+        const double f = sharp_fraction(k), V = 2.0 * pi * g.volume()[k];
+        v += V * f;
+        if (f > 0.0 && f < 1.0 && std::abs(phi[k]) < kSharpClip) slope += V * std::sqrt(2.0) * eps / std::sqrt(g.area()[k]);
+      }
+    return {v, slope};
+  }
+
+  // VolumeConstraint::interface_shift: one Newton step on delta (delta ~ 1e-5 per step; the next
+  // step takes up the O(delta^2) remainder, since every step aims at the initial volume).
+  void hold_sharp_volume() {
+    const auto [v, slope] = sharp_volume_and_slope();
+    if (!(slope > 0.0)) return;  // no interface cell: nothing to shift
+    const double delta = (target_volume - v) / slope;
+    for (int j = 0; j < g.nz(); ++j)
+      for (int i = 0; i < g.nr(); ++i) {
+        const double ph = clip(phi[idx(i, j)]);
+        phi[idx(i, j)] += delta * (1.0 - ph * ph);
+      }
   }
 
   // A linear cell operator y = F(x) with a 3 x 3 stencil, probed with 9 colourings into triplets
@@ -637,7 +666,7 @@ struct DynamicBridge::Impl {
   // The part of a cell on the liquid side of phi = 0: the signed distance of its centre from the
   // interface read off the tanh profile, d = sqrt(2) eps atanh(phi), over the cell size.
   double sharp_fraction(std::size_t k) const {
-    const double d = std::sqrt(2.0) * eps * std::atanh(std::clamp(phi[k], -0.999999, 0.999999));
+    const double d = std::sqrt(2.0) * eps * std::atanh(std::clamp(phi[k], -kSharpClip, kSharpClip));
     return std::clamp(0.5 + d / std::sqrt(g.area()[k]), 0.0, 1.0);
   }
 

@@ -44,7 +44,7 @@ struct FlowParams {
   // (as a slip length does) and is held fixed under grid refinement (Yue, Zhou & Feng 2010),
   // so the mobility is M = l_d^2 / Ca in these units. 0.1 is the value of the scene
   // dyn-contact-line-mobility with the smallest volume drift at Ca = 0.01 among those that bring S*
-  // within 5 % of the quasi-static value at Ca = 0.001.
+  // within 5 % of the quasi-static value at Ca = 0.001 (chosen without the volume constraint).
   double diffusion_length = 0.1;
   double slip_length = 0.0;  // Navier slip length l_s / R on spheres and plates, [0, 1]; 0: no slip
 };
@@ -67,6 +67,15 @@ enum class MobilityWeight { constant, degenerate, degenerate_squared };
 // explicit capillary coupling (~150 v at We = 1.4e-5, Ca = 0.01), so it is not used.
 enum class ViscousScheme { explicit_euler, implicit_euler };
 
+// The sharp (phi > 0) volume. The Cahn-Hilliard step conserves the integral of phi but lets the
+// phi > 0 region shrink into the bulk shift of the phases and a halo of dissolved liquid in the gas
+// (Yue, Zhou & Feng 2007): 5-16 % of the bridge up to rupture on 32 x 21 cells. interface_shift
+// holds the sharp volume at its initial value by a global (Lagrange-multiplier) constraint after
+// every step, phi += delta (1 - phi^2): for the tanh profile a uniform normal shift of the
+// interface by sqrt(2) eps delta, which puts the lost liquid back on the interface. none: the
+// Cahn-Hilliard step alone (the integral of phi conserved to round-off).
+enum class VolumeConstraint { none, interface_shift };
+
 // The grid and the phase-field resolution.
 struct GridParams {
   int nr = 96;           // cells in r, [8, 2048]
@@ -76,6 +85,7 @@ struct GridParams {
   double cfl = 0.25;     // safety factor on every explicit time-step limit, (0, 1]
   MobilityWeight mobility_weight = MobilityWeight::degenerate;
   ViscousScheme viscous = ViscousScheme::explicit_euler;
+  VolumeConstraint volume = VolumeConstraint::interface_shift;
 };
 
 // Grid presets in the thesis's style (Table 4-3 had 5040 / 10800 / 24300 cells).
@@ -107,8 +117,8 @@ LiquidDistance bridge_meridian(const Profile& profile, double separation);
 struct FlowState {
   double time = 0.0;
   double separation = 0.0;       // current gap / R
-  double liquid_volume = 0.0;    // integral of (1 + phi) / 2, / R^3 (conserved to round-off until dissolved liquid reaches the outlet)
-  double sharp_volume = 0.0;     // volume where phi > 0 (what a sharp interface encloses)
+  double liquid_volume = 0.0;    // integral of (1 + phi) / 2, / R^3 (without a volume constraint conserved to round-off until dissolved liquid reaches the outlet)
+  double sharp_volume = 0.0;     // volume where phi > 0 (what a sharp interface encloses; held by VolumeConstraint::interface_shift)
   double neck_radius = 0.0;      // smallest radius of phi = 0 over the grid rows; 0 after rupture
   double neck_z = 0.0;
   double max_speed = 0.0;        // max |u| / v
@@ -163,7 +173,9 @@ struct DynamicRupture {
   double rupture_distance = 0.0;   // S* / R: the gap when the neck first closes (phi < 0 on the axis)
   double transfer_fraction = 0.0;  // liquid on sphere i's (lower) side of the neck / total, at rupture
   double volume_drift = 0.0;       // |V(rupture) / V(0) - 1| of the sharp (phi > 0) volume
-  double conserved_drift = 0.0;    // the same for integral (1 + phi) / 2 (round-off)
+  // The same for the integral of (1 + phi) / 2: round-off without a volume constraint; with one,
+  // the liquid it put back (what the Cahn-Hilliard step moved out of phi > 0).
+  double integral_drift = 0.0;
   double neck_z = 0.0;
   long steps = 0;
   int cells = 0;

@@ -35,7 +35,7 @@ DynamicRupture stretch_to_rupture(FlowCase c, const RuptureOptions& opt) {
       const auto [lo, hi] = b.split_volume(s.neck_z);
       out.transfer_fraction = lo / (lo + hi);
       out.volume_drift = std::abs(s.sharp_volume / s0.sharp_volume - 1.0);
-      out.conserved_drift = std::abs(s.liquid_volume / s0.liquid_volume - 1.0);
+      out.integral_drift = std::abs(s.liquid_volume / s0.liquid_volume - 1.0);
       out.neck_z = s.neck_z;
       out.steps = s.step;
       out.history.push_back(s);
