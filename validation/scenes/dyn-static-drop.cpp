@@ -167,9 +167,9 @@ void run(SceneContext& ctx) {
       "and with this small mobility it never relaxes to it; the discrete surface tension of that profile is off by an amount "
       "that depends on eps / dr, not on dr. At n = 32 the error is {} / {} / {} / {} for eps / dr = 1 / 1.5 / 2 / 3: "
       "a negative part that falls as eps / dr grows plus a positive part that grows with eps / a. With the default l_d the profile relaxes in a few steps and the "
-      "pressure is right to about 1 %; the Cahn-Hilliard step's loss of volume is put back by the constraint.",
+      "pressure error is {} at n = 48; the Cahn-Hilliard step's loss of volume is put back by the constraint.",
       pc(s48.drift), pc(s48.error_current), pc(runs[1][0].error_current), pc(s48.error_current), pc(wide[0].error_current),
-      pc(wide[1].error_current), pc(wide[2].error_current), pc(wide[3].error_current)));
+      pc(wide[1].error_current), pc(wide[2].error_current), pc(wide[3].error_current), pc(d48.error_current)));
   ctx.we_got(fmt::format("Spurious currents (capillary number Ca_s = mu |u| / sigma = Ca max |u|): {:.1e} (default l_d) and {:.1e} "
                          "(l_d 0.002) at n = 48; larger where the profile is not relaxed, and at eps / dr = 3 {:.1e}. "
                          "Run time of the sweep at n = 48: {:.1f} s and {:.1f} s ({} steps).",

@@ -82,7 +82,7 @@ void slow_stretching(SceneContext& ctx) {
          "M = l_d^2 / Ca of a fixed diffusion length. At low Ca that mobility is large, which brings S* to the "
          "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
          "liquid out of the sharp interface: the integral of (1 + phi) / 2 is conserved, its phi > 0 part is not "
-         "(5-6 % of the bridge at Ca = 0.01, more at low Ca: the put-back amounts above). The volume constraint "
+         "(the amounts put back above, which grow as Ca falls). The volume constraint "
          "(VolumeConstraint::interface_shift, the default) puts that liquid back as a uniform normal shift of the "
          "interface after every step. Without it S* at Ca = 1e-4 fell 4.5 % under the quasi-static value for 30/30 "
          "(0.574, the report at commit 8d81d20); the lost liquid was the cause. ";
@@ -104,11 +104,12 @@ struct GridSeries {
 
 // eps_fixed > 0: the interface width eps / R held fixed (the same diffuse-interface model on every
 // grid); 0: eps = dr, so that the model tends to its sharp-interface limit with the grid.
-GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs) {
+GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs,
+                       MobilityWeight weight = GridParams{}.mobility_weight) {
   GridSeries g;
   for (int n : grids) {
     const double cahn = eps_fixed > 0.0 ? eps_fixed / (GridParams{}.r_out / n) : 1.0;
-    const Run run = stretch(30, 30, 1e-2, n, s_qs, FlowParams{}.diffusion_length, GridParams{}.mobility_weight, cahn);
+    const Run run = stretch(30, 30, 1e-2, n, s_qs, FlowParams{}.diffusion_length, weight, cahn);
     g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
     g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
     g.put_back.push_back(run.r.integral_drift);
@@ -139,20 +140,26 @@ void grid_study(SceneContext& ctx) {
   const GridSeries fixed = grid_series({coarse, medium, fine}, eps, qs.rupture_distance);
   // The sharp-interface limit: eps = dr on 32 x 21 and the coarse and medium presets.
   const GridSeries sharp = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance);
+  // The same with a constant mobility (Yue, Zhou & Feng 2010 find the sharp-interface limit for it
+  // at a fixed l_d), whose large halo the volume constraint puts back.
+  const GridSeries sharp_constant = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, MobilityWeight::constant);
   std::vector<double> err;
   for (double v : fixed.s) err.push_back(std::abs(v - fixed.conv.limit));
   ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
                                        {"steps (-)", fixed.steps}, {"volume drift (-)", fixed.drift},
                                        {"liquid put back (-)", fixed.put_back}, {"|S* - S*_Richardson| (-)", err}});
   ctx.write_csv("dyn-grid-study-sharp-limit.csv", {{"cells (-)", sharp.cells}, {"S* (-)", sharp.s}, {"wall seconds (s)", sharp.secs},
-                                                   {"volume drift (-)", sharp.drift}, {"liquid put back (-)", sharp.put_back}});
+                                                   {"volume drift (-)", sharp.drift}, {"liquid put back (-)", sharp.put_back},
+                                                   {"S* constant mobility (-)", sharp_constant.s},
+                                                   {"liquid put back constant mobility (-)", sharp_constant.put_back}});
   ctx.figure({"dyn-grid-study.png", "Grid study at Ca = 0.01 (V = 0.1, theta = 30), eps fixed: S* error against cost",
               "wall seconds", "|S* - Richardson estimate|", true, true,
               {{"NS, eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
   ctx.figure({"dyn-grid-study-s.png", "S* against cells: eps fixed, and eps = dr (sharp-interface limit)", "cells", "S* / R", true,
               false,
               {{"eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "cells (-)", "S* (-)", "points"},
-               {"eps = dr", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"}}});
+               {"eps = dr", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"},
+               {"eps = dr, constant mobility", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* constant mobility (-)", "points"}}});
   ctx.check_true("S* converges monotonically under refinement at fixed eps (ratio of differences > 1)", "> 1", fixed.conv.q,
                  fixed.conv.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
   ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.conv.order,
@@ -166,8 +173,14 @@ void grid_study(SceneContext& ctx) {
                  "issue 6 speed target (wall time of this run, single-threaded, on the machine that wrote the report)");
   ctx.thesis_states("Table 4-3 (Ca ~ 1.4e-5): S* = 0.638 / 0.634 / 0.633 on grids of 5040 / 10800 / 24300 cells.");
   ctx.we_got(fmt::format("At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. With "
-                         "eps = dr, {}.",
-                         qs.rupture_distance, eps, describe(fixed), describe(sharp)));
+                         "eps = dr, {}. With eps = dr and a constant mobility, {}.",
+                         qs.rupture_distance, eps, describe(fixed), describe(sharp), describe(sharp_constant)));
+  ctx.we_got("Finding: the constant mobility makes S* far less sensitive to eps = dr than the degenerate weight w (the "
+             "values above), but it has no limit on these grids either: its S* rises by about the same step at each "
+             "refinement (0.6972 on 108 x 72, probed outside the report with `wetparticles bridge-dynamic --volume 0.1 "
+             "--contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-weight constant`: 0.0090 above 72 x 48), as a "
+             "growth in log(1 / eps) would (the moving contact line's classic dependence on its cut-off length; a reading, "
+             "not established here).");
   ctx.we_got("Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
              "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
              "limit does not come: with eps = dr, S* grows as the grid is refined. The doubly degenerate mobility lets "
