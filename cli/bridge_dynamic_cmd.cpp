@@ -38,6 +38,7 @@ struct DynamicArgs {
   std::string grid = "medium";
   double interface_cells = dyn::GridParams{}.cahn;
   double diffusion_length = dyn::FlowParams{}.diffusion_length;
+  double slip_length = dyn::FlowParams{}.slip_length;
   std::string mobility_weight = "w";
   std::string viscous = "explicit";
   std::string volume_constraint = "shift";
@@ -133,6 +134,7 @@ void run(const DynamicArgs& a) {
   flow.viscosity_ratio = a.viscosity_ratio;
   core::require_range("diffusion_length", a.diffusion_length, 0.0, 1.0, true, false);
   flow.diffusion_length = a.diffusion_length;
+  flow.slip_length = a.slip_length;  // validated with the flow: [0, 1]
   dyn::GridParams grid = parse_grid(a.grid);
   core::require_range("interface_cells", a.interface_cells, 0.5, 4.0);
   grid.cahn = a.interface_cells;
@@ -179,6 +181,7 @@ void run(const DynamicArgs& a) {
   out["nz"] = grid.nz;
   out["interface_width"] = grid.cahn * grid.r_out / grid.nr;
   out["diffusion_length"] = flow.diffusion_length;
+  out["slip_length"] = flow.slip_length;
   out["mobility_weight"] = a.mobility_weight;
   out["viscous"] = a.viscous;
   out["volume_constraint"] = a.volume_constraint;
@@ -221,6 +224,8 @@ void add_bridge_dynamic(CLI::App& app) {
   sub->add_option("--grid", a->grid, "coarse, medium, fine or N (nr = N, nz = round(2N/3), N in [12, 2048])")->capture_default_str();
   sub->add_option("--interface-cells", a->interface_cells,
                   "Interface width eps in radial cells, [0.5, 4] (hold eps / R fixed across grids for a grid study)")
+      ->capture_default_str();
+  sub->add_option("--slip-length", a->slip_length, "Navier slip length l_s / R on the spheres, [0, 1]; 0: no slip")
       ->capture_default_str();
   sub->add_option("--diffusion-length", a->diffusion_length,
                   "Cahn-Hilliard diffusion length l_d / R, (0, 1]: the mobility is l_d^2 / Ca")

@@ -53,6 +53,7 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   expect_bad("--ca 0.1 --mobility-weight cubic", "mobility_weight: 'cubic' is not constant, w or w2");
   expect_bad("--ca 0.1 --viscous crank-nicolson", "viscous: 'crank-nicolson' is not explicit or implicit");
   expect_bad("--ca 0.1 --volume-constraint lagrange", "volume_constraint: 'lagrange' is not none or shift");
+  expect_bad_prefix("--ca 0.1 --grid 16 --slip-length 2", "slip_length = 2 is outside the allowed range [0, 1]");
   // The solver's own parameters are validated by its constructors (same exit status).
   expect_bad_prefix("--ca 0.1 --grid 16 --density-ratio 2", "density_ratio = 2 is outside the allowed range");
   expect_bad_prefix("--ca 0.1 --grid 16 --viscosity-ratio 0", "viscosity_ratio = 0 is outside the allowed range");
@@ -79,6 +80,9 @@ TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
   EXPECT_EQ(other["diffusion_length"].get<double>(), 0.2);
   EXPECT_EQ(other["mobility_weight"].get<std::string>(), "constant");
   EXPECT_NE(base["rupture_distance"].get<double>(), other["rupture_distance"].get<double>());
+  const auto slip = run("--slip-length 0.3");
+  EXPECT_EQ(slip["slip_length"].get<double>(), 0.3);
+  EXPECT_NE(slip["rupture_distance"].get<double>(), base["rupture_distance"].get<double>());
   const auto unheld = run("--volume-constraint none");
   EXPECT_EQ(unheld["volume_constraint"].get<std::string>(), "none");
   EXPECT_LT(unheld["integral_drift"].get<double>(), 1e-8);  // Cahn-Hilliard alone: the integral of phi is kept

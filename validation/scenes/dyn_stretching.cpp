@@ -125,8 +125,9 @@ std::string describe(const GridSeries& g) {
                      g.cells[0], g.cells[1], g.cells[2], g.s[0], g.s[1], g.s[2], g.drift[0], g.drift[1], g.drift[2], g.put_back[0],
                      g.put_back[1], g.put_back[2], g.conv.q,
                      g.conv.order,
-                     g.conv.monotone ? fmt::format(", Richardson S* = {:.4f} (GCI {:.1f} %)", g.conv.limit, 100.0 * g.conv.gci)
-                                : std::string(" (not monotone: no Richardson estimate)"),
+                     !g.conv.monotone ? std::string(" (not monotone: no Richardson estimate)")
+                     : g.conv.order < 0.5 ? std::string(" (far below the formal order: no Richardson estimate)")
+                                          : fmt::format(", Richardson S* = {:.4f} (GCI {:.1f} %)", g.conv.limit, 100.0 * g.conv.gci),
                      g.secs[0], g.secs[1], g.secs[2], g.steps[0], g.steps[1], g.steps[2]);
 }
 
@@ -183,16 +184,19 @@ void grid_study(SceneContext& ctx) {
              "not established here).");
   ctx.we_got("Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
              "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
-             "limit does not come: with eps = dr, S* grows as the grid is refined. The doubly degenerate mobility lets "
-             "liquid diffuse only inside the interface layer, so the contact line's mobility shrinks with eps and the "
-             "contact lines hold on longer. Scaling M with 1 / eps is not enough (probed outside the report without the "
+             "limit does not come: with eps = dr, S* grows as the grid is refined. The degenerate mobility lets "
+             "liquid diffuse only inside the interface layer, so the diffusion that thins the neck shrinks with eps and "
+             "the bridge holds on longer. Scaling M with 1 / eps is not enough (probed outside the report without the "
              "volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). The liquid that the "
              "Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a property of the model at a "
              "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
              "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
              "above). The constraint holds the sharp volume but does not give the sharp-interface limit either.");
-  ctx.we_got("Finding: at eps = dr the neck's pinch-off is driven by Cahn-Hilliard diffusion, not only the contact "
-             "lines. Probed outside the report at Ca = 0.01, without the volume constraint (the code was not kept): a mobility cut to 1 % farther "
+  ctx.we_got("Finding: at eps = dr the neck's pinch-off is driven by Cahn-Hilliard diffusion, not by the contact "
+             "lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R gives 0.7472 / 0.7876 on 32 x 21 / 48 x 32 "
+             "against 0.7442 / 0.7818 without slip (probed with `wetparticles bridge-dynamic --volume 0.1 "
+             "--contact-angles-deg 30 --ca 0.01 --grid 32 --slip-length 0.3`); with l_d = 0.01 and l_s = 0.3, S* = 1.319 "
+             "on 32 x 21 (the 48 x 32 run blew up). Also probed outside the report at Ca = 0.01, without the volume constraint (the code was not kept): a mobility cut to 1 % farther "
              "than l_d from the walls raises S* from 0.730 to 0.955 on 32 x 21 (0.771 to 1.06 on 48 x 32); a mobility "
              "weight truncated at |phi| = 0.95 gives 0.935 on 48 x 32 (drift 1.5 %); a conservative Allen-Cahn "
              "interface (no chemical-potential diffusion, sharpening flux of speed 5 v) keeps the sharp volume within "
