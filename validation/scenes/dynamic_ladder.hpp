@@ -180,17 +180,21 @@ inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
 // with Ca set by the viscosity (We = 1.4e-5), is out of reach (tables4-5-6 says why). Bond number as
 // in FlowParams (> 0: gravity from sphere i toward j).
 constexpr double kInertiaFreeWe = 0.01;
-inline Run stretch_inertia_free(double volume, double ti, double tj, double ca, int nr, double s_qs, double bond = 0.0) {
+// Any Ca, We and Bo, with the implicit viscous term, on nr x 2 nr / 3 cells.
+inline Run stretch_at(double volume, double ti, double tj, double ca, double we, double bond, int nr, double s_qs) {
   namespace dyn = rupture::dynamic;
   dyn::FlowParams f;
   f.ca = ca;
-  f.we = kInertiaFreeWe;
+  f.we = we;
   f.bond = bond;
   dyn::GridParams g;
   g.nr = nr;
   g.nz = 2 * nr / 3;
   g.viscous = dyn::ViscousScheme::implicit_euler;
   return stretch_case(volume, ti, tj, s_qs, f, g);
+}
+inline Run stretch_inertia_free(double volume, double ti, double tj, double ca, int nr, double s_qs, double bond = 0.0) {
+  return stretch_at(volume, ti, tj, ca, kInertiaFreeWe, bond, nr, s_qs);
 }
 
 inline std::string pc(double x) { return fmt::format("{:+.2f} %", 100.0 * x); }
