@@ -149,8 +149,9 @@ void fig_4_15_17(SceneContext& ctx) {
       "near the outer boundary r_out = 0.8 where the sphere-fitted cells are most skewed. Probed outside the report with "
       "the walls held still from the exact equilibrium at 0.8 S* (the code was not kept): the neck of V = 0.2, 20 deg "
       "settles 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = 0.3, 30 deg: 4.7 %), so the stretched bridge "
-      "ruptures below the quasi-static S* (0.661 here; 0.638 on 48 x 32); V = 0.3, 10 deg blows up near its contact "
-      "line, and a domain of r_out = 0.9 blew up as well.",
+      "ruptures below the quasi-static S* (0.661 here; on 48 x 32 0.638 without the volume constraint, and with it the "
+      "run blew up as the neck closed); V = 0.3, 10 deg blows up near its contact line, and a domain of r_out = 0.9 "
+      "blew up as well.",
       kCases[1].asymptote_we_bo, kCases[2].asymptote_we_bo, young_laplace[1], young_laplace[2],
       pct(kCases[1].asymptote_we_bo, young_laplace[1]), pct(kCases[2].asymptote_we_bo, young_laplace[2]),
       pct(kCases[0].asymptote_we_bo, young_laplace[0])));
