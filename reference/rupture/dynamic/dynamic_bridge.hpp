@@ -69,7 +69,8 @@ enum class ViscousScheme { explicit_euler, implicit_euler };
 
 // The sharp (phi > 0) volume. The Cahn-Hilliard step conserves the integral of phi but lets the
 // phi > 0 region shrink into the bulk shift of the phases and a halo of dissolved liquid in the gas
-// (Yue, Zhou & Feng 2007): 5-16 % of the bridge up to rupture on 32 x 21 cells. interface_shift
+// (Yue, Zhou & Feng 2007): 5-13 % of the bridge up to rupture on 32 x 21 cells with eps = dr, more
+// with a wider interface (dyn-slow-stretching, dyn-grid-study). interface_shift
 // holds the sharp volume at its initial value by a global (Lagrange-multiplier) constraint after
 // every step, phi += delta (1 - phi^2): for the tanh profile a uniform normal shift of the
 // interface by sqrt(2) eps delta, which puts the lost liquid back on the interface. none: the
