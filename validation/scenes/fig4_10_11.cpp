@@ -1,0 +1,131 @@
+// Figs. 4-10 and 4-11: the bridge's evolution to rupture without gravity and with gravity pointing
+// to the right-hand sphere j (4.5.4.1), as meridians (phi = 0) at chosen separations. The thesis's
+// conditions are Table 4-1's (V = 0.1, theta = 30 deg, water on R = 1 mm spheres); we run its base
+// case at Ca = 1e-3 with inertia negligible (We = 0.01, see dynamic_ladder.hpp), and with gravity at
+// Table 4-1's own Bond number, rho g R^2 / sigma of water at R = 1 mm. The figures are not digitized.
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "framework/scene.hpp"
+#include "rupture/dynamic/dynamic_bridge.hpp"
+#include "rupture/young_laplace_bridge.hpp"
+#include "scenes/dynamic_ladder.hpp"
+#include "scenes/rupture_common.hpp"
+
+namespace {
+using namespace wp::validation;
+using namespace wp::validation::rupture_scenes;
+using namespace wp::rupture;
+namespace dyn = wp::rupture::dynamic;
+
+// Table 4-1's gravity: water (998.2 kg/m^3, 0.0728 N/m) on R = 1 mm spheres, g = 9.81 m/s^2.
+const double kWaterBond = 998.2 * 9.81 * 1e-6 / 0.0728;
+
+// The meridian phi = 0 along each grid row, going out from the axis (NaN where the axis cell is gas).
+struct Meridian {
+  std::vector<double> z, r;
+};
+Meridian meridian(const dyn::FlowSnapshot& s) {
+  Meridian m;
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int j = 0; j < s.nz; ++j) {
+    double r = nan, z = nan;
+    for (int i = 1; i < s.nr && s.phi[static_cast<std::size_t>(j * s.nr)] > 0.0; ++i) {
+      const auto a = static_cast<std::size_t>(j * s.nr + i - 1), b = a + 1;
+      if (s.phi[b] > 0.0) continue;
+      const double f = s.phi[a] / (s.phi[a] - s.phi[b]);
+      r = s.r[a] + (s.r[b] - s.r[a]) * f, z = s.z[a] + (s.z[b] - s.z[a]) * f;
+      break;
+    }
+    m.z.push_back(z), m.r.push_back(r);
+  }
+  return m;
+}
+
+struct Evolution {
+  dyn::DynamicRupture r;
+  double s0 = 0.0;
+  std::vector<double> separations, necks;  // of the snapshots, the last one before rupture included
+};
+
+Evolution evolve(double bond, int nr, SceneContext& ctx, const std::string& tag, Figure& fig) {
+  const double s_qs = YoungLaplaceBridge(angles(0.1, 30, 30, bond)).rupture().rupture_distance;
+  dyn::FlowParams f;
+  f.ca = 1e-3;
+  f.we = ladder::kInertiaFreeWe;
+  f.bond = bond;
+  dyn::GridParams g;
+  g.nr = nr;
+  g.nz = 2 * nr / 3;
+  g.viscous = dyn::ViscousScheme::implicit_euler;
+  Evolution ev;
+  ev.s0 = 0.8 * s_qs;
+  dyn::RuptureOptions opt;
+  for (double frac : {0.8001, 0.85, 0.9, 0.95, 1.0}) opt.snapshot_separations.push_back(frac * s_qs);
+  ev.r = dyn::stretch_to_rupture(dyn::sphere_bridge_case(0.1, wp::core::deg_to_rad(30), wp::core::deg_to_rad(30), ev.s0, f, g), opt);
+  std::vector<Column> cols;
+  for (const auto& snap : ev.r.snapshots) {
+    const Meridian m = meridian(snap);
+    const double s = snap.state.separation;
+    ev.separations.push_back(s), ev.necks.push_back(snap.state.neck_radius);
+    const std::string zc = fmt::format("z S={:.4f} (R)", s), rc = fmt::format("r S={:.4f} (R)", s);
+    cols.push_back({zc, m.z});
+    cols.push_back({rc, m.r});
+    fig.series.push_back({fmt::format("S = {:.3f}", s), tag + ".csv", zc, rc, "line"});
+  }
+  ctx.write_csv(tag + ".csv", cols);
+  return ev;
+}
+
+bool decreasing(const std::vector<double>& v) {
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (!(v[k] < v[k - 1])) return false;
+  return true;
+}
+
+void fig_4_10_11(SceneContext& ctx) {
+  const int nr = ctx.full() ? 72 : 48;
+  Figure f10{"fig4-10.png", "Bridge evolution without gravity (V = 0.1, theta = 30, Ca = 1e-3, We = 0.01)", "z / R", "r / R",
+             false, false, {}};
+  Figure f11{"fig4-11.png", fmt::format("Bridge evolution with gravity toward the right-hand sphere (Bo = {:.3f})", kWaterBond),
+             "z / R", "r / R", false, false, {}};
+  const Evolution none = evolve(0.0, nr, ctx, "fig4-10", f10);
+  const Evolution grav = evolve(kWaterBond, nr, ctx, "fig4-11", f11);
+  ctx.figure(f10);
+  ctx.figure(f11);
+  const double tf_none = 1.0 - none.r.transfer_fraction, tf_grav = 1.0 - grav.r.transfer_fraction;  // on sphere j
+  for (const auto* ev : {&none, &grav}) {
+    const std::string which = ev == &none ? "without gravity" : "with gravity";
+    ctx.check_true("the neck narrows at every snapshot up to rupture, " + which, "decreasing", f3_list(ev->necks),
+                   decreasing(ev->necks), "thesis 4.5.4.1 (Figs. 4-10, 4-11): the neck becomes narrower until the bridge breaks");
+  }
+  ctx.check_close("without gravity the liquid splits evenly", 0.5, tf_none, wp::core::Tolerance{0.02, 0.0},
+                  "equal angles and spheres; 0.02 is the thesis's plotting precision of TF (Figs. 4-22..4-26)");
+  ctx.check_true("with gravity toward the right-hand sphere more liquid stays on it", "TF_j > 0.5 and > TF_j without gravity",
+                 fmt::format("{:.3f} (without gravity {:.3f})", tf_grav, tf_none), tf_grav > 0.5 && tf_grav > tf_none,
+                 "thesis 4.5.4.1 (Fig. 4-11): more liquid accumulates on the right-hand side particle");
+  ctx.check_true("with gravity the bridge ruptures earlier", "S*(gravity) < S*(none)",
+                 fmt::format("{:.4f} < {:.4f}", grav.r.rupture_distance, none.r.rupture_distance),
+                 grav.r.rupture_distance < none.r.rupture_distance,
+                 "the captions of Figs. 4-10 and 4-11: the last frames are at t = 0.1344 without and 0.1175 with gravity; "
+                 "Fig. 4-17: S* falls with Bo");
+  ctx.no_data("bridge shapes of Figs. 4-10 and 4-11", nullptr, "the figures are missing from the thesis text and not digitized");
+  ctx.thesis_states("As the particles move apart the bridge deforms and its neck narrows until the bridge can no longer "
+                    "withstand the elongation and breaks (Fig. 4-10: frames to t = 0.1344 'ms'); with gravity toward the "
+                    "right-hand particle more liquid accumulates on it (Fig. 4-11: frames to t = 0.1175) (4.5.4.1).");
+  ctx.we_got(fmt::format(
+      "On {} x {} cells from the Young-Laplace equilibrium at 0.8 of the quasi-static S*: without gravity S* = {:.4f} "
+      "(travel S* - S0 = {:.4f} R), TF_j = {:.3f}, necks {} at S = {}; with Bo = {:.3f} toward sphere j S* = {:.4f} "
+      "(travel {:.4f} R), TF_j = {:.3f}, necks {} at S = {}. The thesis's caption unit reads as s, not ms: at "
+      "Table 4-1's 1 mm/s, 0.1344 ms would move the spheres 0.13 um; 0.1344 s moves them 0.134 R, which from S0 = 0.5 "
+      "ends at Table 4-3's S* = 0.634 (a reading: the thesis does not state S0).",
+      nr, 2 * nr / 3, none.r.rupture_distance, none.r.rupture_distance - none.s0, tf_none, f3_list(none.necks),
+      f3_list(none.separations), kWaterBond, grav.r.rupture_distance, grav.r.rupture_distance - grav.s0, tf_grav,
+      f3_list(grav.necks), f3_list(grav.separations)));
+}
+
+const SceneInfo kInfo{"fig4-10-11", "Bridge evolution to rupture, without and with gravity", "Figs. 4-10, 4-11, 4.5.4.1"};
+WP_REGISTER_SCENE(kInfo, fig_4_10_11);
+}  // namespace
