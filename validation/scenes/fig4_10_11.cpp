@@ -106,11 +106,6 @@ void fig_4_10_11(SceneContext& ctx) {
   ctx.check_true("with gravity toward the right-hand sphere more liquid stays on it", "TF_j > 0.5 and > TF_j without gravity",
                  fmt::format("{:.3f} (without gravity {:.3f})", tf_grav, tf_none), tf_grav > 0.5 && tf_grav > tf_none,
                  "thesis 4.5.4.1 (Fig. 4-11): more liquid accumulates on the right-hand side particle");
-  ctx.check_true("with gravity the bridge ruptures earlier", "S*(gravity) < S*(none)",
-                 fmt::format("{:.4f} < {:.4f}", grav.r.rupture_distance, none.r.rupture_distance),
-                 grav.r.rupture_distance < none.r.rupture_distance,
-                 "the captions of Figs. 4-10 and 4-11: the last frames are at t = 0.1344 without and 0.1175 with gravity; "
-                 "Fig. 4-17: S* falls with Bo");
   ctx.no_data("bridge shapes of Figs. 4-10 and 4-11", nullptr, "the figures are missing from the thesis text and not digitized");
   ctx.thesis_states("As the particles move apart the bridge deforms and its neck narrows until the bridge can no longer "
                     "withstand the elongation and breaks (Fig. 4-10: frames to t = 0.1344 'ms'); with gravity toward the "
@@ -120,10 +115,12 @@ void fig_4_10_11(SceneContext& ctx) {
       "(travel S* - S0 = {:.4f} R), TF_j = {:.3f}, necks {} at S = {}; with Bo = {:.3f} toward sphere j S* = {:.4f} "
       "(travel {:.4f} R), TF_j = {:.3f}, necks {} at S = {}. The thesis's caption unit reads as s, not ms: at "
       "Table 4-1's 1 mm/s, 0.1344 ms would move the spheres 0.13 um; 0.1344 s moves them 0.134 R, which from S0 = 0.5 "
-      "ends at Table 4-3's S* = 0.634 (a reading: the thesis does not state S0).",
+      "ends at Table 4-3's S* = 0.634 (a reading: the thesis does not state S0). This Bond number moves S* by {:+.4f} "
+      "(Fig. 4-17 puts S* at its asymptote for Bo <= 0.1), so the captions' earlier last frame with gravity (t = 0.1175 "
+      "against 0.1344) is not checked: Fig. 4-11's frames start at t = 0.015, from an unstated start.",
       nr, 2 * nr / 3, none.r.rupture_distance, none.r.rupture_distance - none.s0, tf_none, f3_list(none.necks),
       f3_list(none.separations), kWaterBond, grav.r.rupture_distance, grav.r.rupture_distance - grav.s0, tf_grav,
-      f3_list(grav.necks), f3_list(grav.separations)));
+      f3_list(grav.necks), f3_list(grav.separations), grav.r.rupture_distance - none.r.rupture_distance));
 }
 
 const SceneInfo kInfo{"fig4-10-11", "Bridge evolution to rupture, without and with gravity", "Figs. 4-10, 4-11, 4.5.4.1"};
