@@ -64,7 +64,8 @@ Evolution evolve(double bond, int nr, SceneContext& ctx, const std::string& tag,
   ev.s0 = 0.8 * s_qs;
   dyn::RuptureOptions opt;
   for (double frac : {0.8001, 0.85, 0.9, 0.95, 1.0}) opt.snapshot_separations.push_back(frac * s_qs);
-  ev.r = dyn::stretch_to_rupture(dyn::sphere_bridge_case(0.1, wp::core::deg_to_rad(30), wp::core::deg_to_rad(30), ev.s0, f, g), opt);
+  ev.r = dyn::stretch_to_rupture(
+      dyn::sphere_bridge_case(0.1, wp::core::deg_to_rad(30), wp::core::deg_to_rad(30), ev.s0, f, g), opt);
   std::vector<Column> cols;
   for (const auto& snap : ev.r.snapshots) {
     const Meridian m = meridian(snap);
@@ -87,10 +88,20 @@ bool decreasing(const std::vector<double>& v) {
 
 void fig_4_10_11(SceneContext& ctx) {
   const int nr = ctx.full() ? 72 : 48;
-  Figure f10{"fig4-10.png", "Bridge evolution without gravity (V = 0.1, theta = 30, Ca = 1e-3, We = 0.01)", "z / R", "r / R",
-             false, false, {}};
-  Figure f11{"fig4-11.png", fmt::format("Bridge evolution with gravity toward the right-hand sphere (Bo = {:.3f})", kWaterBond),
-             "z / R", "r / R", false, false, {}};
+  Figure f10{"fig4-10.png",
+             "Bridge evolution without gravity (V = 0.1, theta = 30, Ca = 1e-3, We = 0.01)",
+             "z / R",
+             "r / R",
+             false,
+             false,
+             {}};
+  Figure f11{"fig4-11.png",
+             fmt::format("Bridge evolution with gravity toward the right-hand sphere (Bo = {:.3f})", kWaterBond),
+             "z / R",
+             "r / R",
+             false,
+             false,
+             {}};
   const Evolution none = evolve(0.0, nr, ctx, "fig4-10", f10);
   const Evolution grav = evolve(kWaterBond, nr, ctx, "fig4-11", f11);
   ctx.figure(f10);
@@ -99,30 +110,36 @@ void fig_4_10_11(SceneContext& ctx) {
   for (const auto* ev : {&none, &grav}) {
     const std::string which = ev == &none ? "without gravity" : "with gravity";
     ctx.check_true("the neck narrows at every snapshot up to rupture, " + which, "decreasing", f3_list(ev->necks),
-                   decreasing(ev->necks), "thesis 4.5.4.1 (Figs. 4-10, 4-11): the neck becomes narrower until the bridge breaks");
+                   decreasing(ev->necks),
+                   "thesis 4.5.4.1 (Figs. 4-10, 4-11): the neck becomes narrower until the bridge breaks");
   }
   ctx.check_close("without gravity the liquid splits evenly", 0.5, tf_none, wp::core::Tolerance{0.02, 0.0},
                   "equal angles and spheres; 0.02 is the thesis's plotting precision of TF (Figs. 4-22..4-26)");
-  ctx.check_true("with gravity toward the right-hand sphere more liquid stays on it", "TF_j > 0.5 and > TF_j without gravity",
+  ctx.check_true("with gravity toward the right-hand sphere more liquid stays on it",
+                 "TF_j > 0.5 and > TF_j without gravity",
                  fmt::format("{:.3f} (without gravity {:.3f})", tf_grav, tf_none), tf_grav > 0.5 && tf_grav > tf_none,
                  "thesis 4.5.4.1 (Fig. 4-11): more liquid accumulates on the right-hand side particle");
-  ctx.no_data("bridge shapes of Figs. 4-10 and 4-11", nullptr, "the figures are missing from the thesis text and not digitized");
-  ctx.thesis_states("As the particles move apart the bridge deforms and its neck narrows until the bridge can no longer "
-                    "withstand the elongation and breaks (Fig. 4-10: frames to t = 0.1344 'ms'); with gravity toward the "
-                    "right-hand particle more liquid accumulates on it (Fig. 4-11: frames to t = 0.1175) (4.5.4.1).");
+  ctx.no_data("bridge shapes of Figs. 4-10 and 4-11", nullptr,
+              "the figures are missing from the thesis text and not digitized");
+  ctx.thesis_states(
+      "As the particles move apart the bridge deforms and its neck narrows until the bridge can no longer "
+      "withstand the elongation and breaks (Fig. 4-10: frames to t = 0.1344 'ms'); with gravity toward the "
+      "right-hand particle more liquid accumulates on it (Fig. 4-11: frames to t = 0.1175) (4.5.4.1).");
   ctx.we_got(fmt::format(
       "On {} x {} cells from the Young-Laplace equilibrium at 0.8 of the quasi-static S*: without gravity S* = {:.4f} "
       "(travel S* - S0 = {:.4f} R), TF_j = {:.3f}, necks {} at S = {}; with Bo = {:.3f} toward sphere j S* = {:.4f} "
       "(travel {:.4f} R), TF_j = {:.3f}, necks {} at S = {}. The thesis's caption unit reads as s, not ms: at "
       "Table 4-1's 1 mm/s, 0.1344 ms would move the spheres 0.13 um; 0.1344 s moves them 0.134 R, which from S0 = 0.5 "
       "ends at Table 4-3's S* = 0.634 (a reading: the thesis does not state S0). This Bond number moves S* by {:+.4f} "
-      "(Fig. 4-17 puts S* at its asymptote for Bo <= 0.1), so the captions' earlier last frame with gravity (t = 0.1175 "
+      "(Fig. 4-17 puts S* at its asymptote for Bo <= 0.1), so the captions' earlier last frame with gravity (t = "
+      "0.1175 "
       "against 0.1344) is not checked: Fig. 4-11's frames start at t = 0.015, from an unstated start.",
       nr, 2 * nr / 3, none.r.rupture_distance, none.r.rupture_distance - none.s0, tf_none, f3_list(none.necks),
       f3_list(none.separations), kWaterBond, grav.r.rupture_distance, grav.r.rupture_distance - grav.s0, tf_grav,
       f3_list(grav.necks), f3_list(grav.separations), grav.r.rupture_distance - none.r.rupture_distance));
 }
 
-const SceneInfo kInfo{"fig4-10-11", "Bridge evolution to rupture, without and with gravity", "Figs. 4-10, 4-11, 4.5.4.1"};
+const SceneInfo kInfo{"fig4-10-11", "Bridge evolution to rupture, without and with gravity",
+                      "Figs. 4-10, 4-11, 4.5.4.1"};
 WP_REGISTER_SCENE(kInfo, fig_4_10_11);
 }  // namespace

@@ -94,22 +94,30 @@ void fig_4_15_17(SceneContext& ctx) {
       const std::string col = fmt::format("S* case {} (-)", c.id);
       cols.push_back({col, s});
       fig.series.push_back({"NS " + name, sw.file + ".csv", sw.axis + " (-)", col, "line"});
-      got += fmt::format("{}, {}: S* {} at {} = {}. ", sw.file, name, f3_list(s), sw.axis, fmt::format("{}", fmt::join(sw.x, " / ")));
+      got += fmt::format("{}, {}: S* {} at {} = {}. ", sw.file, name, f3_list(s), sw.axis,
+                         fmt::format("{}", fmt::join(sw.x, " / ")));
       ctx.check_true(fmt::format("S* {} with {}, {}", sw.rising ? "rises" : "falls", sw.axis, name),
                      sw.rising ? "increasing" : "decreasing", f3_list(s), monotone(s, sw.rising),
                      fmt::format("thesis 4.6.2 ({}): the rupture distance {} as the {} number increases",
-                                 sw.file == "fig4-15" ? "Fig. 4-15" : sw.file == "fig4-16" ? "Fig. 4-16" : "Fig. 4-17",
+                                 sw.file == "fig4-15"   ? "Fig. 4-15"
+                                 : sw.file == "fig4-16" ? "Fig. 4-16"
+                                                        : "Fig. 4-17",
                                  sw.rising ? "increases" : "decreases",
-                                 sw.axis == "We" ? "Weber" : sw.axis == "Ca" ? "capillary" : "Bond"));
+                                 sw.axis == "We"   ? "Weber"
+                                 : sw.axis == "Ca" ? "capillary"
+                                                   : "Bond"));
       if (sw.axis == "Ca") {
-        ctx.check_close("S* at Ca = 1e-4 against the thesis's asymptote (Fig. 4-16), " + name, c.asymptote_ca, s.front(),
-                        wp::core::Tolerance{0.0, 0.05},
-                        "5 %: the thesis's own band around its asymptote, which also bounds our We = 0.01 reading of its We = 1e-4");
+        ctx.check_close("S* at Ca = 1e-4 against the thesis's asymptote (Fig. 4-16), " + name, c.asymptote_ca,
+                        s.front(), wp::core::Tolerance{0.0, 0.05},
+                        "5 %: the thesis's own band around its asymptote, which also bounds our We = 0.01 reading of "
+                        "its We = 1e-4");
         ctx.check_close("S* at Ca = 1e-3 within 5 % of S* at Ca = 1e-4, " + name, s.front(), s[index_of(sw.x, 1e-3)],
-                        wp::core::Tolerance{0.0, 0.05}, "thesis 4.6.2 (Fig. 4-16): within 5 % of the asymptote up to Ca = 1e-3");
+                        wp::core::Tolerance{0.0, 0.05},
+                        "thesis 4.6.2 (Fig. 4-16): within 5 % of the asymptote up to Ca = 1e-3");
       }
       if (sw.axis == "Bo")
-        ctx.check_close("S* at Bo = 1 within 5 % of S* at Bo = 0, " + name, s.front(), s[index_of(sw.x, 1.0)], wp::core::Tolerance{0.0, 0.05},
+        ctx.check_close("S* at Bo = 1 within 5 % of S* at Bo = 0, " + name, s.front(), s[index_of(sw.x, 1.0)],
+                        wp::core::Tolerance{0.0, 0.05},
                         "thesis 4.6.2 (Fig. 4-17): within 5 % of the asymptote up to Bo = 1");
     }
     ctx.write_csv(sw.file + ".csv", cols);
@@ -126,27 +134,38 @@ void fig_4_15_17(SceneContext& ctx) {
     ctx.check_close("S* at Ca = 1e-3, We = 0.01, Bo = 0 against the thesis's asymptote (Figs. 4-15, 4-17), " + name,
                     c.asymptote_we_bo, *base[k], wp::core::Tolerance{0.0, 0.05},
                     "thesis 4.6.2: within 5 % of the asymptote up to We = 1e-2 and Bo = 1");
-    got += fmt::format("{}: S* {:.3f} at Ca = 1e-3, We = 0.01, Bo = 0 (Young-Laplace {:.3f}; the thesis's asymptote {:.2f}, "
-                       "its simplified model {:.2f}). ",
-                       name, *base[k], yl, c.asymptote_we_bo, c.simplified);
+    got += fmt::format(
+        "{}: S* {:.3f} at Ca = 1e-3, We = 0.01, Bo = 0 (Young-Laplace {:.3f}; the thesis's asymptote {:.2f}, "
+        "its simplified model {:.2f}). ",
+        name, *base[k], yl, c.asymptote_we_bo, c.simplified);
   }
-  ctx.write_csv("fig4-15-17-asymptotes.csv",
-                {{"case (-)", ids}, {"S* NS (-)", ours}, {"S* thesis asymptote (-)", thesis}, {"S* Young-Laplace (-)", young_laplace}});
+  ctx.write_csv("fig4-15-17-asymptotes.csv", {{"case (-)", ids},
+                                              {"S* NS (-)", ours},
+                                              {"S* thesis asymptote (-)", thesis},
+                                              {"S* Young-Laplace (-)", young_laplace}});
   ctx.no_data("S* against We, Ca and Bo (Figs. 4-15, 4-16, 4-17)", nullptr,
-              "the figures are missing from the thesis text and not digitized; the thesis states their asymptotes and 5 % bands");
-  ctx.thesis_states("Cases (V, theta) = (0.1, 30), (0.2, 20), (0.3, 10 deg); simplified model 0.65 / 0.76 / 0.78. S* rises with "
-                    "We (Ca = 1e-3) toward the asymptotes 0.64 / 0.83 / 0.90 for We <= 1e-4, within 5 % of them up to We = 1e-2; "
-                    "rises with Ca (We = 1e-4), asymptotes 0.62 / 0.80 / 0.87 for Ca <= 1e-4, within 5 % up to Ca = 1e-3; falls "
-                    "with Bo (Ca = 1e-3, We = 1e-4), asymptotes 0.64 / 0.83 / 0.9 for Bo <= 0.1, within 5 % up to Bo = 1 (4.6.2).");
-  ctx.we_got(got + fmt::format("On {} x {} cells, from the Young-Laplace equilibrium at 0.8 of the quasi-static S*, the implicit "
-                               "viscous term; the thesis's We = 1e-4 read as We = 0.01. {}",
-                               nr, 2 * nr / 3, failures.empty() ? std::string() : "Runs that failed: " + failures));
+              "the figures are missing from the thesis text and not digitized; the thesis states their asymptotes and "
+              "5 % bands");
+  ctx.thesis_states(
+      "Cases (V, theta) = (0.1, 30), (0.2, 20), (0.3, 10 deg); simplified model 0.65 / 0.76 / 0.78. S* rises with "
+      "We (Ca = 1e-3) toward the asymptotes 0.64 / 0.83 / 0.90 for We <= 1e-4, within 5 % of them up to We = 1e-2; "
+      "rises with Ca (We = 1e-4), asymptotes 0.62 / 0.80 / 0.87 for Ca <= 1e-4, within 5 % up to Ca = 1e-3; falls "
+      "with Bo (Ca = 1e-3, We = 1e-4), asymptotes 0.64 / 0.83 / 0.9 for Bo <= 0.1, within 5 % up to Bo = 1 (4.6.2).");
+  ctx.we_got(
+      got +
+      fmt::format("On {} x {} cells, from the Young-Laplace equilibrium at 0.8 of the quasi-static S*, the implicit "
+                  "viscous term; the thesis's We = 1e-4 read as We = 0.01. {}",
+                  nr, 2 * nr / 3, failures.empty() ? std::string() : "Runs that failed: " + failures));
   ctx.we_got(fmt::format(
-      "Finding: the thesis's asymptotes for cases 2 and 3 ({:.2f} / {:.2f}) lie above both its simplified model and the exact "
-      "quasi-static S* ({:.3f} / {:.3f}, Young-Laplace), by {} / {}: even a converged solver that reaches the quasi-static "
-      "limit at low Ca, We and Bo would not meet them (quasi-static-asymptotes compares them further). Case 1's asymptote "
+      "Finding: the thesis's asymptotes for cases 2 and 3 ({:.2f} / {:.2f}) lie above both its simplified model and "
+      "the exact "
+      "quasi-static S* ({:.3f} / {:.3f}, Young-Laplace), by {} / {}: even a converged solver that reaches the "
+      "quasi-static "
+      "limit at low Ca, We and Bo would not meet them (quasi-static-asymptotes compares them further). Case 1's "
+      "asymptote "
       "is {} from Young-Laplace. Our solver is not yet fit for cases 2 and 3: their contact lines lie at r = 0.55-0.7, "
-      "near the outer boundary r_out = 0.8 where the sphere-fitted cells are most skewed. Probed outside the report with "
+      "near the outer boundary r_out = 0.8 where the sphere-fitted cells are most skewed. Probed outside the report "
+      "with "
       "the walls held still from the exact equilibrium at 0.8 S* (the code was not kept): the neck of V = 0.2, 20 deg "
       "settles 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = 0.3, 30 deg: 4.7 %), so the stretched bridge "
       "ruptures below the quasi-static S* (0.661 here; on 48 x 32 0.638 without the volume constraint, and with it the "
