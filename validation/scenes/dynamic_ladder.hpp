@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -33,14 +35,22 @@ inline FlowCase mirror_box(double gap, double r_out, int nr, int nz, LiquidDista
   return c;
 }
 
-// Where phi crosses 0 (linear interpolation) going outward along cell row j (r), or up along
-// cell column i (z); 0 if it does not.
-inline double row_crossing(const FlowSnapshot& s, int j) {
+// The point (r, z) where phi first crosses 0 going outward along cell row j (linear interpolation;
+// rows of the mapped grid are not level), if it does.
+inline std::optional<std::pair<double, double>> row_crossing_point(const FlowSnapshot& s, int j) {
   for (int i = 1; i < s.nr; ++i) {
     const auto a = static_cast<std::size_t>(j * s.nr + i - 1), b = a + 1;
-    if (s.phi[a] > 0.0 && s.phi[b] <= 0.0) return s.r[a] + (s.r[b] - s.r[a]) * s.phi[a] / (s.phi[a] - s.phi[b]);
+    if (s.phi[a] > 0.0 && s.phi[b] <= 0.0)
+      return std::pair{s.r[a] + (s.r[b] - s.r[a]) * s.phi[a] / (s.phi[a] - s.phi[b]),
+                       s.z[a] + (s.z[b] - s.z[a]) * s.phi[a] / (s.phi[a] - s.phi[b])};
   }
-  return 0.0;
+  return std::nullopt;
+}
+// Where phi crosses 0 going outward along cell row j (r), or up along cell column i (z); 0 if it
+// does not.
+inline double row_crossing(const FlowSnapshot& s, int j) {
+  const auto p = row_crossing_point(s, j);
+  return p ? p->first : 0.0;
 }
 inline double column_crossing(const FlowSnapshot& s, int i) {
   for (int j = 1; j < s.nz; ++j) {
@@ -151,10 +161,11 @@ struct Run {
   double seconds;
 };
 inline Run stretch_case(double volume, double ti, double tj, double s_qs, const rupture::dynamic::FlowParams& f,
-                        const rupture::dynamic::GridParams& g) {
+                        const rupture::dynamic::GridParams& g, const rupture::dynamic::RuptureOptions& opt = {}) {
   namespace dyn = rupture::dynamic;
   const auto t0 = std::chrono::steady_clock::now();
-  auto r = dyn::stretch_to_rupture(dyn::sphere_bridge_case(volume, core::deg_to_rad(ti), core::deg_to_rad(tj), 0.8 * s_qs, f, g));
+  auto r = dyn::stretch_to_rupture(
+      dyn::sphere_bridge_case(volume, core::deg_to_rad(ti), core::deg_to_rad(tj), 0.8 * s_qs, f, g), opt);
   return {std::move(r), seconds_since(t0)};
 }
 inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
@@ -181,7 +192,8 @@ inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
 // in FlowParams (> 0: gravity from sphere i toward j).
 constexpr double kInertiaFreeWe = 0.01;
 // Any Ca, We and Bo, with the implicit viscous term, on nr x 2 nr / 3 cells.
-inline Run stretch_at(double volume, double ti, double tj, double ca, double we, double bond, int nr, double s_qs) {
+inline Run stretch_at(double volume, double ti, double tj, double ca, double we, double bond, int nr, double s_qs,
+                      const rupture::dynamic::RuptureOptions& opt = {}) {
   namespace dyn = rupture::dynamic;
   dyn::FlowParams f;
   f.ca = ca;
@@ -191,7 +203,7 @@ inline Run stretch_at(double volume, double ti, double tj, double ca, double we,
   g.nr = nr;
   g.nz = 2 * nr / 3;
   g.viscous = dyn::ViscousScheme::implicit_euler;
-  return stretch_case(volume, ti, tj, s_qs, f, g);
+  return stretch_case(volume, ti, tj, s_qs, f, g, opt);
 }
 inline Run stretch_inertia_free(double volume, double ti, double tj, double ca, int nr, double s_qs, double bond = 0.0) {
   return stretch_at(volume, ti, tj, ca, kInertiaFreeWe, bond, nr, s_qs);

@@ -2,9 +2,11 @@
 // to the right-hand sphere j (4.5.4.1), as meridians (phi = 0) at chosen separations. The thesis's
 // conditions are Table 4-1's (V = 0.1, theta = 30 deg, water on R = 1 mm spheres); we run its base
 // case at Ca = 1e-3 with inertia negligible (We = 0.01, see dynamic_ladder.hpp), and with gravity at
-// Table 4-1's own Bond number, rho g R^2 / sigma of water at R = 1 mm. The figures are not digitized.
+// Table 4-1's own Bond number, rho g R^2 / sigma of water at R = 1 mm (thesis::water_bond). The
+// figures are not digitized.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +22,6 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 namespace dyn = wp::rupture::dynamic;
 
-// Table 4-1's gravity: water (998.2 kg/m^3, 0.0728 N/m) on R = 1 mm spheres, g = 9.81 m/s^2.
-const double kWaterBond = 998.2 * 9.81 * 1e-6 / 0.0728;
-
 // The meridian phi = 0 along each grid row, going out from the axis (NaN where the axis cell is gas).
 struct Meridian {
   std::vector<double> z, r;
@@ -31,15 +30,8 @@ Meridian meridian(const dyn::FlowSnapshot& s) {
   Meridian m;
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   for (int j = 0; j < s.nz; ++j) {
-    double r = nan, z = nan;
-    for (int i = 1; i < s.nr && s.phi[static_cast<std::size_t>(j * s.nr)] > 0.0; ++i) {
-      const auto a = static_cast<std::size_t>(j * s.nr + i - 1), b = a + 1;
-      if (s.phi[b] > 0.0) continue;
-      const double f = s.phi[a] / (s.phi[a] - s.phi[b]);
-      r = s.r[a] + (s.r[b] - s.r[a]) * f, z = s.z[a] + (s.z[b] - s.z[a]) * f;
-      break;
-    }
-    m.z.push_back(z), m.r.push_back(r);
+    const auto p = s.phi[static_cast<std::size_t>(j * s.nr)] > 0.0 ? ladder::row_crossing_point(s, j) : std::nullopt;
+    m.z.push_back(p ? p->second : nan), m.r.push_back(p ? p->first : nan);
   }
   return m;
 }
@@ -52,20 +44,11 @@ struct Evolution {
 
 Evolution evolve(double bond, int nr, SceneContext& ctx, const std::string& tag, Figure& fig) {
   const double s_qs = YoungLaplaceBridge(angles(0.1, 30, 30, bond)).rupture().rupture_distance;
-  dyn::FlowParams f;
-  f.ca = 1e-3;
-  f.we = ladder::kInertiaFreeWe;
-  f.bond = bond;
-  dyn::GridParams g;
-  g.nr = nr;
-  g.nz = 2 * nr / 3;
-  g.viscous = dyn::ViscousScheme::implicit_euler;
-  Evolution ev;
-  ev.s0 = 0.8 * s_qs;
   dyn::RuptureOptions opt;
   for (double frac : {0.8001, 0.85, 0.9, 0.95, 1.0}) opt.snapshot_separations.push_back(frac * s_qs);
-  ev.r = dyn::stretch_to_rupture(
-      dyn::sphere_bridge_case(0.1, wp::core::deg_to_rad(30), wp::core::deg_to_rad(30), ev.s0, f, g), opt);
+  Evolution ev;
+  ev.s0 = 0.8 * s_qs;  // where stretch_at starts
+  ev.r = ladder::stretch_at(0.1, 30, 30, 1e-3, ladder::kInertiaFreeWe, bond, nr, s_qs, opt).r;
   std::vector<Column> cols;
   for (const auto& snap : ev.r.snapshots) {
     const Meridian m = meridian(snap);
@@ -80,12 +63,6 @@ Evolution evolve(double bond, int nr, SceneContext& ctx, const std::string& tag,
   return ev;
 }
 
-bool decreasing(const std::vector<double>& v) {
-  for (std::size_t k = 1; k < v.size(); ++k)
-    if (!(v[k] < v[k - 1])) return false;
-  return true;
-}
-
 void fig_4_10_11(SceneContext& ctx) {
   const int nr = ctx.full() ? 72 : 48;
   Figure f10{"fig4-10.png",
@@ -96,14 +73,15 @@ void fig_4_10_11(SceneContext& ctx) {
              false,
              {}};
   Figure f11{"fig4-11.png",
-             fmt::format("Bridge evolution with gravity toward the right-hand sphere (Bo = {:.3f})", kWaterBond),
+             fmt::format("Bridge evolution with gravity toward the right-hand sphere (Bo = {:.3f})",
+                         dyn::thesis::water_bond()),
              "z / R",
              "r / R",
              false,
              false,
              {}};
   const Evolution none = evolve(0.0, nr, ctx, "fig4-10", f10);
-  const Evolution grav = evolve(kWaterBond, nr, ctx, "fig4-11", f11);
+  const Evolution grav = evolve(dyn::thesis::water_bond(), nr, ctx, "fig4-11", f11);
   ctx.figure(f10);
   ctx.figure(f11);
   const double tf_none = 1.0 - none.r.transfer_fraction, tf_grav = 1.0 - grav.r.transfer_fraction;  // on sphere j
@@ -131,12 +109,11 @@ void fig_4_10_11(SceneContext& ctx) {
       "(travel {:.4f} R), TF_j = {:.3f}, necks {} at S = {}. The thesis's caption unit reads as s, not ms: at "
       "Table 4-1's 1 mm/s, 0.1344 ms would move the spheres 0.13 um; 0.1344 s moves them 0.134 R, which from S0 = 0.5 "
       "ends at Table 4-3's S* = 0.634 (a reading: the thesis does not state S0). This Bond number moves S* by {:+.4f} "
-      "(Fig. 4-17 puts S* at its asymptote for Bo <= 0.1), so the captions' earlier last frame with gravity (t = "
-      "0.1175 "
-      "against 0.1344) is not checked: Fig. 4-11's frames start at t = 0.015, from an unstated start.",
+      "(Fig. 4-17 puts S* at its asymptote for Bo <= 0.1), so the captions' earlier last frame with gravity "
+      "(t = 0.1175 against 0.1344) is not checked: Fig. 4-11's frames start at t = 0.015, from an unstated start.",
       nr, 2 * nr / 3, none.r.rupture_distance, none.r.rupture_distance - none.s0, tf_none, f3_list(none.necks),
-      f3_list(none.separations), kWaterBond, grav.r.rupture_distance, grav.r.rupture_distance - grav.s0, tf_grav,
-      f3_list(grav.necks), f3_list(grav.separations), grav.r.rupture_distance - none.r.rupture_distance));
+      f3_list(none.separations), dyn::thesis::water_bond(), grav.r.rupture_distance, grav.r.rupture_distance - grav.s0,
+      tf_grav, f3_list(grav.necks), f3_list(grav.separations), grav.r.rupture_distance - none.r.rupture_distance));
 }
 
 const SceneInfo kInfo{"fig4-10-11", "Bridge evolution to rupture, without and with gravity",

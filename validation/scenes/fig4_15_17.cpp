@@ -48,14 +48,8 @@ std::size_t index_of(const std::vector<double>& v, double x) {
   return static_cast<std::size_t>(std::find(v.begin(), v.end(), x) - v.begin());
 }
 
-bool monotone(const std::vector<double>& v, bool rising) {
-  for (std::size_t k = 1; k < v.size(); ++k)
-    if (!(rising ? v[k] > v[k - 1] : v[k] < v[k - 1])) return false;
-  return true;
-}
-
 struct Sweep {
-  std::string axis, file, title;
+  std::string axis, file, figure, number, title;  // e.g. "We", "fig4-15", "Fig. 4-15", "Weber"
   std::vector<double> x;
   bool rising;  // the thesis's trend
 };
@@ -65,11 +59,11 @@ void fig_4_15_17(SceneContext& ctx) {
   const int nr = ctx.full() ? 48 : 32;
   // Fast mode: the sweeps for case 1, the base point (Ca = 1e-3, We = 0.01, Bo = 0) for cases 2, 3.
   const std::vector<Sweep> sweeps{
-      {"We", "fig4-15", "Rupture distance against We (Ca = 1e-3)",
+      {"We", "fig4-15", "Fig. 4-15", "Weber", "Rupture distance against We (Ca = 1e-3)",
        ctx.full() ? std::vector<double>{1e-2, 3e-2, 0.1, 0.3, 1} : std::vector<double>{1e-2, 0.1, 1}, true},
-      {"Ca", "fig4-16", "Rupture distance against Ca (We = 0.01 for the thesis's 1e-4)",
+      {"Ca", "fig4-16", "Fig. 4-16", "capillary", "Rupture distance against Ca (We = 0.01 for the thesis's 1e-4)",
        ctx.full() ? std::vector<double>{1e-4, 3e-4, 1e-3, 3e-3, 1e-2} : std::vector<double>{1e-4, 1e-3, 1e-2}, true},
-      {"Bo", "fig4-17", "Rupture distance against Bo (Ca = 1e-3, We = 0.01 for the thesis's 1e-4)",
+      {"Bo", "fig4-17", "Fig. 4-17", "Bond", "Rupture distance against Bo (Ca = 1e-3, We = 0.01 for the thesis's 1e-4)",
        ctx.full() ? std::vector<double>{0.0, 0.1, 0.3, 1, 3} : std::vector<double>{0.0, 0.1, 1}, false}};
   std::string got, failures;
   std::vector<std::optional<double>> base(3);  // S* at (Ca 1e-3, We 0.01, Bo 0) by case, once run (NaN: failed)
@@ -97,15 +91,9 @@ void fig_4_15_17(SceneContext& ctx) {
       got += fmt::format("{}, {}: S* {} at {} = {}. ", sw.file, name, f3_list(s), sw.axis,
                          fmt::format("{}", fmt::join(sw.x, " / ")));
       ctx.check_true(fmt::format("S* {} with {}, {}", sw.rising ? "rises" : "falls", sw.axis, name),
-                     sw.rising ? "increasing" : "decreasing", f3_list(s), monotone(s, sw.rising),
-                     fmt::format("thesis 4.6.2 ({}): the rupture distance {} as the {} number increases",
-                                 sw.file == "fig4-15"   ? "Fig. 4-15"
-                                 : sw.file == "fig4-16" ? "Fig. 4-16"
-                                                        : "Fig. 4-17",
-                                 sw.rising ? "increases" : "decreases",
-                                 sw.axis == "We"   ? "Weber"
-                                 : sw.axis == "Ca" ? "capillary"
-                                                   : "Bond"));
+                     sw.rising ? "increasing" : "decreasing", f3_list(s), sw.rising ? increasing(s) : decreasing(s),
+                     fmt::format("thesis 4.6.2 ({}): the rupture distance {} as the {} number increases", sw.figure,
+                                 sw.rising ? "increases" : "decreases", sw.number));
       if (sw.axis == "Ca") {
         ctx.check_close("S* at Ca = 1e-4 against the thesis's asymptote (Fig. 4-16), " + name, c.asymptote_ca,
                         s.front(), wp::core::Tolerance{0.0, 0.05},
@@ -158,19 +146,15 @@ void fig_4_15_17(SceneContext& ctx) {
                   nr, 2 * nr / 3, failures.empty() ? std::string() : "Runs that failed: " + failures));
   ctx.we_got(fmt::format(
       "Finding: the thesis's asymptotes for cases 2 and 3 ({:.2f} / {:.2f}) lie above both its simplified model and "
-      "the exact "
-      "quasi-static S* ({:.3f} / {:.3f}, Young-Laplace), by {} / {}: even a converged solver that reaches the "
-      "quasi-static "
-      "limit at low Ca, We and Bo would not meet them (quasi-static-asymptotes compares them further). Case 1's "
-      "asymptote "
-      "is {} from Young-Laplace. Our solver is not yet fit for cases 2 and 3: their contact lines lie at r = 0.55-0.7, "
-      "near the outer boundary r_out = 0.8 where the sphere-fitted cells are most skewed. Probed outside the report "
-      "with "
-      "the walls held still from the exact equilibrium at 0.8 S* (the code was not kept): the neck of V = 0.2, 20 deg "
-      "settles 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = 0.3, 30 deg: 4.7 %), so the stretched bridge "
-      "ruptures below the quasi-static S* (0.661 here; on 48 x 32 0.638 without the volume constraint, and with it the "
-      "run blew up as the neck closed); V = 0.3, 10 deg blows up near its contact line, and a domain of r_out = 0.9 "
-      "blew up as well.",
+      "the exact quasi-static S* ({:.3f} / {:.3f}, Young-Laplace), by {} / {}: even a converged solver that reaches "
+      "the quasi-static limit at low Ca, We and Bo would not meet them (quasi-static-asymptotes compares them "
+      "further). Case 1's asymptote is {} from Young-Laplace. Our solver is not yet fit for cases 2 and 3: their "
+      "contact lines lie at r = 0.55-0.7, near the outer boundary r_out = 0.8 where the sphere-fitted cells are "
+      "most skewed. Probed outside the report with the walls held still from the exact equilibrium at 0.8 S* (the "
+      "code was not kept): the neck of V = 0.2, 20 deg settles 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = "
+      "0.3, 30 deg: 4.7 %), so the stretched bridge ruptures below the quasi-static S* (0.661 here; on 48 x 32 "
+      "0.638 without the volume constraint, and with it the run blew up as the neck closed); V = 0.3, 10 deg blows "
+      "up near its contact line, and a domain of r_out = 0.9 blew up as well.",
       kCases[1].asymptote_we_bo, kCases[2].asymptote_we_bo, young_laplace[1], young_laplace[2],
       pct(kCases[1].asymptote_we_bo, young_laplace[1]), pct(kCases[2].asymptote_we_bo, young_laplace[2]),
       pct(kCases[0].asymptote_we_bo, young_laplace[0])));

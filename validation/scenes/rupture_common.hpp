@@ -29,6 +29,11 @@ inline bool increasing(const std::vector<double>& v) {
     if (!(v[k] > v[k - 1])) return false;
   return true;
 }
+inline bool decreasing(const std::vector<double>& v) {
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (!(v[k] < v[k - 1])) return false;
+  return true;
+}
 
 }  // namespace wp::validation::rupture_scenes
 

@@ -19,6 +19,7 @@ using Field = std::vector<double>;
 namespace thesis {
 double water_ohnesorge() { return 1.002e-3 / std::sqrt(998.2 * 0.0728 * 1e-3); }
 double water_weber(double ca) { return ca * ca / (water_ohnesorge() * water_ohnesorge()); }
+double water_bond() { return 998.2 * 9.81 * 1e-6 / 0.0728; }
 }  // namespace thesis
 
 GridParams grid_preset(GridLevel level) {

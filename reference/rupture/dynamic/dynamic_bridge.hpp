@@ -197,6 +197,8 @@ namespace thesis {
 // We = Ca^2 / Oh^2 of that liquid stretched at the speed that gives Ca.
 double water_ohnesorge();
 double water_weber(double ca);
+// Its Bond number rho g R^2 / sigma (4-2) with g = 9.81 m/s^2: 0.1345.
+double water_bond();
 }  // namespace thesis
 
 }  // namespace wp::rupture::dynamic
