@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "rupture/dynamic/dynamic_bridge.hpp"
 #include "support.hpp"
 
 namespace {
@@ -69,14 +70,14 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
 // explicit one) gives nearly the same S* (measured: 1e-4 apart on 32 x 21 cells).
 TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
   auto run = [](const std::string& extra) {
-    const auto r = wp::test::run_cli("bridge-dynamic --ca 0.1 --grid 16 --progress-every 1000 --json " + extra);
+    const auto r = wp::test::run_cli("bridge-dynamic --ca 0.1 --grid 24 --progress-every 1000 --json " + extra);
     EXPECT_EQ(r.status, 0) << r.out;
     return nlohmann::json::parse(r.out.substr(r.out.find("{\n")));
   };
   const auto base = run("");
   const auto other = run("--interface-cells 2 --diffusion-length 0.2 --mobility-weight constant");
-  EXPECT_DOUBLE_EQ(base["interface_width"].get<double>(), 0.8 / 16);
-  EXPECT_DOUBLE_EQ(other["interface_width"].get<double>(), 2 * 0.8 / 16);
+  EXPECT_DOUBLE_EQ(base["interface_width"].get<double>(), wp::rupture::dynamic::GridParams{}.cahn * 0.8 / 24);
+  EXPECT_DOUBLE_EQ(other["interface_width"].get<double>(), 2 * 0.8 / 24);
   EXPECT_EQ(other["diffusion_length"].get<double>(), 0.2);
   EXPECT_EQ(other["mobility_weight"].get<std::string>(), "constant");
   EXPECT_NE(base["rupture_distance"].get<double>(), other["rupture_distance"].get<double>());
@@ -93,15 +94,17 @@ TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
               0.01 * base["rupture_distance"].get<double>());
 }
 
-// A real run on a 16 x 11 grid at Ca 0.1 (under 0.1 s in Release, so it runs under the
+// A real run on a 24 x 16 grid at Ca 0.1 (under 0.1 s in Release, so it runs under the
 // sanitizers too): it ruptures past its start, holds the sharp (phi > 0) volume, and its VTK
 // files are read by VTK.
 
 TEST(BridgeDynamicCli, TinyRunRupturesAndWritesVtk) {
   const auto dir = std::filesystem::temp_directory_path() / "wp_bridge_dynamic_test";
   std::filesystem::remove_all(dir);
-  const auto r = wp::test::run_cli("bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.1 --grid 16 --snapshots 0.55 --progress-every 10 --vtk " +
-                                   (dir / "vtk").string() + " --json");
+  const auto r = wp::test::run_cli(
+      "bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.1 --grid 24 --snapshots 0.55 --progress-every 10 "
+      "--vtk " +
+      (dir / "vtk").string() + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto brace = r.out.find("{\n");  // progress lines on stderr come first
   ASSERT_NE(brace, std::string::npos) << r.out;
@@ -109,7 +112,7 @@ TEST(BridgeDynamicCli, TinyRunRupturesAndWritesVtk) {
   for (const char* key : {"rupture_distance", "transfer_fraction", "volume_drift", "integral_drift", "volume_constraint", "cells", "steps", "wall_seconds", "we",
                           "ca", "bond", "density_ratio", "viscosity_ratio", "initial_separation", "quasi_static_rupture_distance", "vtk_files"})
     EXPECT_TRUE(j.contains(key)) << key;
-  EXPECT_EQ(j["cells"].get<int>(), 16 * 11);
+  EXPECT_EQ(j["cells"].get<int>(), 24 * 16);
   EXPECT_EQ(j["ca"].get<double>(), 0.1);
   // We = Ca^2 / Oh^2, Oh = 1.002e-3 / sqrt(998.2 * 0.0728 * 1e-3) = 3.7171e-3: We = 723.8.
   EXPECT_NEAR(j["we"].get<double>(), 723.8, 0.1);
@@ -132,12 +135,12 @@ TEST(BridgeDynamicCli, TinyRunRupturesAndWritesVtk) {
       "for name in sys.argv[1:]:\n"
       "    g = vtk.vtkStructuredGridReader(); g.SetFileName(name); g.Update()\n"
       "    o = g.GetOutput()\n"
-      "    assert o.GetDimensions() == (17, 12, 1), o.GetDimensions()\n"
-      "    assert o.GetNumberOfPoints() == 17 * 12 and o.GetNumberOfCells() == 16 * 11\n"
+      "    assert o.GetDimensions() == (25, 17, 1), o.GetDimensions()\n"
+      "    assert o.GetNumberOfPoints() == 25 * 17 and o.GetNumberOfCells() == 24 * 16\n"
       "    b = o.GetBounds(); assert b[0] == 0 and 0.79 < b[1] < 0.81 and b[4] == b[5] == 0, b\n"
       "    cd = o.GetCellData()\n"
       "    for a in ('phi', 'pressure', 'chemical_potential', 'velocity'):\n"
-      "        assert cd.GetArray(a) is not None and cd.GetArray(a).GetNumberOfTuples() == 16 * 11, a\n"
+      "        assert cd.GetArray(a) is not None and cd.GetArray(a).GetNumberOfTuples() == 24 * 16, a\n"
       "    assert cd.GetArray('velocity').GetNumberOfComponents() == 3\n"
       "    lo, hi = cd.GetArray('phi').GetRange(); assert -1.2 < lo < 0 < hi < 1.2, (lo, hi)\n"
       "    assert o.GetFieldData().GetArray('TIME').GetValue(0) > 0\n"

@@ -98,9 +98,10 @@ TEST(DynamicBridge, ConservesTheLiquidAndIsDeterministic) {
 }
 
 // The volume constraint holds the sharp volume where the Cahn-Hilliard step alone loses it (at
-// Ca = 1e-3, where the mobility l_d^2 / Ca is large: 0.6 % in 400 steps on 24 x 16), and puts that
-// liquid back on the interface, which moves the neck by about the same fraction (measured 0.4 %;
-// 2 % allowed, a few times the volume put back).
+// Ca = 1e-3, where the mobility l_d^2 / Ca is large: 3.4 % in 400 steps on 24 x 16), and puts that
+// liquid back on the interface. A normal shift that restores a fraction f of the volume V moves a
+// neck of radius r by f V / A (A the interface area), about 0.5 f r here: the neck moves by less
+// than f (measured 2.3 % for f = 3.3 %).
 TEST(DynamicBridge, VolumeConstraintHoldsTheSharpVolume) {
   auto run = [](VolumeConstraint v) {
     FlowCase c = sphere_bridge(24, 1.0, 1e-3);
@@ -116,7 +117,9 @@ TEST(DynamicBridge, VolumeConstraintHoldsTheSharpVolume) {
   EXPECT_GT(std::abs(free.sharp_volume / f0.sharp_volume - 1.0), 0.005);  // over the bound
   EXPECT_NEAR(held.sharp_volume / h0.sharp_volume, 1.0, 1e-8);
   EXPECT_GT(held.liquid_volume, free.liquid_volume);  // the liquid put back
-  EXPECT_NEAR(held.neck_radius / free.neck_radius, 1.0, 0.02) << held.neck_radius << " " << free.neck_radius;
+  const double put_back = held.liquid_volume / h0.liquid_volume - 1.0;
+  EXPECT_GT(put_back, 0.005);
+  EXPECT_NEAR(held.neck_radius / free.neck_radius, 1.0, put_back) << held.neck_radius << " " << free.neck_radius;
 }
 
 // A symmetric bridge stretched at Ca = 0.1 breaks beyond the quasi-static rupture distance (the

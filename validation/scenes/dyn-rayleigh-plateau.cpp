@@ -9,6 +9,7 @@
 #include "framework/grid.hpp"
 #include "framework/scene.hpp"
 #include "rupture/dynamic/capillary_references.hpp"
+#include "rupture/dynamic/discrete_interface_tension.hpp"
 #include "scenes/dynamic_ladder.hpp"
 
 namespace {
@@ -88,8 +89,10 @@ ThreadRun run_thread(double ka, int nr, double cahn, double horizon = 3.0, bool 
 std::string name(const ThreadRun& r) { return fmt::format("ka{}-n{}-cahn{}", r.ka, r.nr, r.cahn); }
 
 void run(SceneContext& ctx) {
-  // the default interface width eps = dr first (over t = 2 / s: cosh(2) = 3.8 if it grows)
-  std::vector<ThreadRun> runs{run_thread(0.7, 24, 1.0, 2.0), run_thread(0.7, 24, 2.0, 3.0, true), run_thread(0.9, 24, 2.0)};
+  // the default interface width first, then eps = dr (over t = 2 / s: cosh(2) = 3.8 if it grows)
+  const double w0 = GridParams{}.cahn;
+  std::vector<ThreadRun> runs{run_thread(0.7, 24, w0), run_thread(0.7, 24, 1.0, 2.0),
+                              run_thread(0.7, 24, 2.0, 3.0, true), run_thread(0.9, 24, 2.0)};
   if (ctx.full()) {
     runs.push_back(run_thread(0.4, 24, 2.0));
     for (double ka : {0.4, 0.7, 0.9}) runs.push_back(run_thread(ka, 32, 2.0));
@@ -145,21 +148,27 @@ void run(SceneContext& ctx) {
                         r.nr, r.cahn, r.grew ? pc(r.rate_rest / viscous_rate(r.ka) - 1) + " vs Chandrasekhar" : "did not grow",
                         r.rate_rest, r.rate_log, r.steps, r.wall);
   ctx.we_got(rows);
-  const ThreadRun &one = runs[0];
+  const ThreadRun &def = runs[0], &pinned = runs[1];
+  const double pinned_peak = *std::max_element(pinned.amp.begin(), pinned.amp.end()) / pinned.amp.front();
   ctx.we_got(fmt::format(
-      "With the solver's default interface width eps = dr the thread does not break up: at nr = 24 (8 cells across a) its "
-      "amplitude falls from d0 and changes sign (amplitude.png), as if the mode were stable. The driving pressure difference "
-      "2 d0 (1 - (k a)^2) sigma / a = {:.2f} sigma/R is smaller than the grid-dependent error of the capillary pressure of the "
-      "unrelaxed eps = dr profile (rung 1: about 8 % of sigma / a = {:.2f}, varying with where the interface sits in its cell), "
-      "so the discrete surface tension pins the interface. With eps = 2 dr the thread grows at close to Chandrasekhar's rate. "
-      "The log slope between 1.5 and 5 d0 is lower than the fit from rest because from rest the decaying mode is still "
-      "present early on (cosh, not exp).",
-      2 * kAmplitude * (1 - 0.49) / kRadius, 0.08 / kRadius));
-  (void)one;
+      "With eps = dr the thread does not break up at nr = 24 (8 cells across a): its amplitude peaks at {:.2f} d0 and "
+      "ends at "
+      "{:.2f} d0 (amplitude.png), as if the mode were stable. The driving pressure difference 2 d0 (1 - (k a)^2) sigma "
+      "/ a = "
+      "{:.2f} sigma/R is smaller than the lattice potential's pressure error at eps = dr (dyn-interface-pinning: up to "
+      "2 pi A a / dr = {:.2f} sigma/R here), so the grid pins the interface. At the default eps = {} dr the thread "
+      "grows "
+      "({}), and with eps = 2 dr too. The log slope between 1.5 and 5 d0 is lower than the fit from rest because from "
+      "rest "
+      "the decaying mode is still present early on (cosh, not exp).",
+      pinned_peak, pinned.amp.back() / pinned.amp.front(), 2 * kAmplitude * (1 - 0.49) / kRadius,
+      2 * pi * lattice_potential(1.0).half_amplitude * 8.0 / kRadius, w0,
+      def.grew ? pc(def.rate_rest / viscous_rate(def.ka) - 1) + " against Chandrasekhar"
+               : std::string("it did not grow")));
 
   const std::string why = "growth rate ~ sigma^(1/2): half the O(eps / a) diffuse-interface error of the capillary pressure, "
                           "plus the O(d^2) nonlinear part at the end of the fit window (d = 5 d0 = 0.1)";
-  const ThreadRun& broke = runs[1];
+  const ThreadRun& broke = runs[2];
   ctx.we_got(fmt::format(
       "Pinch-off (k a = 0.7, nr = 24, eps = 2 dr): DynamicBridge::ruptured() first holds at t = {:.3f} R/v, the neck then at "
       "z = {:.3f} R, off the mirror plane z = {:.3f} where the linear neck sits: the thread breaks on both sides of a satellite "
@@ -169,16 +178,17 @@ void run(SceneContext& ctx) {
   ctx.check_true("the thread pinches off, k a = 0.7, nr = 24, eps = 2 dr", "ruptured() before twice the linear break-up time",
                  std::isnan(broke.rupture_time) ? std::string("no") : fmt::format("t = {:.3f} (linear {:.3f})", broke.rupture_time, linear_breakup_time(0.7)),
                  !std::isnan(broke.rupture_time), "issue 6: the bridge must be able to pinch off");
-  const double peak = *std::max_element(one.amp.begin(), one.amp.end()) / one.amp.front();
-  ctx.check_true("the thread is unstable at k a = 0.7, nr = 24, eps = dr (default)", "amplitude reaches 3 d0 by t = 2 / s",
-                 fmt::format("at most {:.3f} d0 up to t = {:.3f}, {:.3f} d0 at the end", peak, one.t.back(),
-                             one.amp.back() / one.amp.front()),
-                 peak >= 3.0, "Rayleigh: every k a < 1 grows (as cosh(s t) from rest: 3.8 d0 at t = 2 / s)");
+  const double peak = *std::max_element(def.amp.begin(), def.amp.end()) / def.amp.front();
+  ctx.check_true(fmt::format("the thread is unstable at k a = 0.7, nr = 24, eps = {} dr (default)", w0),
+                 "amplitude reaches 5 d0 by t = 3 / s",
+                 fmt::format("at most {:.3f} d0 up to t = {:.3f}", peak, def.t.back()), def.grew,
+                 "Rayleigh: every k a < 1 grows (as cosh(s t) from rest: 10 d0 at t = 3 / s)");
   for (const auto& r : runs)
-    if (r.cahn == 2.0) {
+    if (r.cahn > 1.0) {
       const double eps_a = r.cahn * 3.0 / r.nr;  // eps / a = cahn dr / a with dr = 3 a / nr
-      ctx.check_close(fmt::format("growth rate, k a = {}, nr = {}, eps = 2 dr", r.ka, r.nr), viscous_rate(r.ka), r.rate_rest,
-                      {0.0, 0.5 * eps_a + 0.01}, why + fmt::format(" (eps / a = {:.3f})", eps_a));
+      ctx.check_close(fmt::format("growth rate, k a = {}, nr = {}, eps = {} dr", r.ka, r.nr, r.cahn),
+                      viscous_rate(r.ka), r.rate_rest, {0.0, 0.5 * eps_a + 0.01},
+                      why + fmt::format(" (eps / a = {:.3f})", eps_a));
     }
 }
 

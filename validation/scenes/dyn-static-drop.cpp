@@ -75,14 +75,14 @@ void run(SceneContext& ctx) {
   const std::vector<double> lds{ld_default, ld_small};
   std::vector<double> ns, dr, eps_a;
   for (int n : grids) {
-    ns.push_back(n), dr.push_back(1.0 / n), eps_a.push_back(1.0 / (n * kRadius));
+    ns.push_back(n), dr.push_back(1.0 / n), eps_a.push_back(GridParams{}.cahn / (n * kRadius));
   }
   std::vector<Column> cols{{"n (cells per R)", ns}, {"dr (R)", dr}, {"eps / a (-)", eps_a}};
   std::vector<std::vector<DropRun>> runs(lds.size());
   for (std::size_t l = 0; l < lds.size(); ++l) {
     std::vector<double> en, ec, um, ke, dv, pb, wall;
     for (int n : grids) {
-      runs[l].push_back(run_drop(n, lds[l], 1.0));
+      runs[l].push_back(run_drop(n, lds[l], GridParams{}.cahn));
       const DropRun& r = runs[l].back();
       en.push_back(100 * r.error_nominal), ec.push_back(100 * r.error_current), um.push_back(r.max_speed);
       ke.push_back(r.kinetic_energy), dv.push_back(100 * r.drift), pb.push_back(100 * r.put_back), wall.push_back(r.wall);
@@ -108,8 +108,8 @@ void run(SceneContext& ctx) {
   }
   // the interface width at n = 32, l_d = 0.002
   const std::vector<double> cahns{1.0, 1.5, 2.0, 3.0};
-  std::vector<DropRun> wide{runs[1][2]};
-  for (std::size_t k = 1; k < cahns.size(); ++k) wide.push_back(run_drop(32, ld_small, cahns[k]));
+  std::vector<DropRun> wide;
+  for (double w : cahns) wide.push_back(w == GridParams{}.cahn ? runs[1][2] : run_drop(32, ld_small, w));
   std::vector<double> ce, cu, ceps;
   for (std::size_t k = 0; k < wide.size(); ++k) {
     ce.push_back(100 * wide[k].error_current), cu.push_back(wide[k].max_speed), ceps.push_back(cahns[k] / (32 * kRadius));
@@ -117,11 +117,18 @@ void run(SceneContext& ctx) {
   ctx.write_csv("cahn.csv", {{"eps / dr (-)", cahns}, {"eps / a (-)", ceps}, {"Laplace error vs 2/a_s (%)", ce}, {"max |u| (v)", cu}});
 
   const std::string Ld = label(ld_default), Ls = label(ld_small);
-  ctx.figure({"laplace.png", "Static drop: Laplace pressure error (eps = dr)", "n (cells per R)", "mean liquid p / (2 sigma / a) - 1 (%)",
-              false, false,
-              {{"default l_d, vs initial a", "grid.csv", "n (cells per R)", "Laplace error vs 2/a " + Ld + " (%)", "dashed"},
-               {"default l_d, vs current sharp a", "grid.csv", "n (cells per R)", "Laplace error vs 2/a_s " + Ld + " (%)", "line"},
-               {"l_d 0.002, vs current sharp a", "grid.csv", "n (cells per R)", "Laplace error vs 2/a_s " + Ls + " (%)", "line"}}});
+  ctx.figure(
+      {"laplace.png",
+       fmt::format("Static drop: Laplace pressure error (eps = {} dr)", GridParams{}.cahn),
+       "n (cells per R)",
+       "mean liquid p / (2 sigma / a) - 1 (%)",
+       false,
+       false,
+       {{"default l_d, vs initial a", "grid.csv", "n (cells per R)", "Laplace error vs 2/a " + Ld + " (%)", "dashed"},
+        {"default l_d, vs current sharp a", "grid.csv", "n (cells per R)", "Laplace error vs 2/a_s " + Ld + " (%)",
+         "line"},
+        {"l_d 0.002, vs current sharp a", "grid.csv", "n (cells per R)", "Laplace error vs 2/a_s " + Ls + " (%)",
+         "line"}}});
   ctx.figure({"spurious.png", "Static drop: spurious currents at t = 0.25 R/v (Ca = 1)", "n (cells per R)", "max |u| / v = mu |u| / sigma",
               true, true,
               {{"default l_d", "grid.csv", "n (cells per R)", "max |u| " + Ld + " (v)", "line"},
@@ -139,10 +146,12 @@ void run(SceneContext& ctx) {
   ctx.figure({"cahn.png", "Static drop: Laplace error vs interface width, n = 32, l_d = 0.002", "eps / dr", "p / (2 sigma / a_s) - 1 (%)",
               false, false, {{"n = 32", "cahn.csv", "eps / dr (-)", "Laplace error vs 2/a_s (%)", "points"}}});
 
-  ctx.thesis_states("Issue 6, ladder rung 1 (the thesis itself has no such test: its FLUENT VOF model was not verified this way): "
-                    "a static drop must hold the Laplace pressure jump 2 sigma / a, and its spurious currents must be reported "
-                    "against the grid. Case: a half drop a = 0.35 R on a mirror plane in a unit box (r_out = R, gap = R), "
-                    "Ca = 1, We = 100, air/water property ratios, walls still, eps = dr, run to t = 0.25 R/v.");
+  ctx.thesis_states(fmt::format(
+      "Issue 6, ladder rung 1 (the thesis itself has no such test: its FLUENT VOF model was not verified this way): "
+      "a static drop must hold the Laplace pressure jump 2 sigma / a, and its spurious currents must be reported "
+      "against the grid. Case: a half drop a = 0.35 R on a mirror plane in a unit box (r_out = R, gap = R), "
+      "Ca = 1, We = 100, air/water property ratios, walls still, eps = {} dr (the default), run to t = 0.25 R/v.",
+      GridParams{}.cahn));
   const DropRun &d48 = runs[0][3], &s48 = runs[1][3], &s24 = runs[1][1], &d24 = runs[0][1];
   std::string rows;
   for (std::size_t k = 0; k < grids.size(); ++k)
@@ -162,22 +171,29 @@ void run(SceneContext& ctx) {
       "against the current one.",
       pc(d48.put_back), pc(d48.drift), pc(d48.error_nominal), pc(d48.error_current)));
   ctx.we_got(fmt::format(
-      "With l_d = 0.002 the volume holds ({} at n = 48) but the pressure error is {} at n = 48 and it does not fall with the "
-      "grid ({} at n = 16, {} at n = 48): with eps tied to dr the initial tanh profile is not the discrete equilibrium profile, "
-      "and with this small mobility it never relaxes to it; the discrete surface tension of that profile is off by an amount "
-      "that depends on eps / dr, not on dr. At n = 32 the error is {} / {} / {} / {} for eps / dr = 1 / 1.5 / 2 / 3: "
-      "a negative part that falls as eps / dr grows plus a positive part that grows with eps / a. With the default l_d the profile relaxes in a few steps and the "
-      "pressure error is {} at n = 48; the Cahn-Hilliard step's loss of volume is put back by the constraint.",
-      pc(s48.drift), pc(s48.error_current), pc(runs[1][0].error_current), pc(s48.error_current), pc(wide[0].error_current),
+      "With l_d = 0.002 the volume holds ({} at n = 48); the pressure error is {} at n = 48 ({} at n = 16). At n = 32 "
+      "it is "
+      "{} / {} / {} / {} for eps / dr = 1 / 1.5 / 2 / 3: at eps = dr the lattice potential of the under-resolved "
+      "profile "
+      "(dyn-interface-pinning) adds an error that depends on where the interface sits in its cell and grows with a / "
+      "dr, "
+      "and with this small mobility the initial tanh profile hardly relaxes toward the discrete equilibrium; at the "
+      "larger "
+      "widths a positive part grows with eps / a. With the default l_d the pressure error is {} at n = 48; the "
+      "Cahn-Hilliard step's loss of volume is put back by the constraint.",
+      pc(s48.drift), pc(s48.error_current), pc(runs[1][0].error_current), pc(wide[0].error_current),
       pc(wide[1].error_current), pc(wide[2].error_current), pc(wide[3].error_current), pc(d48.error_current)));
   ctx.we_got(fmt::format("Spurious currents (capillary number Ca_s = mu |u| / sigma = Ca max |u|): {:.1e} (default l_d) and {:.1e} "
                          "(l_d 0.002) at n = 48; larger where the profile is not relaxed, and at eps / dr = 3 {:.1e}. "
                          "Run time of the sweep at n = 48: {:.1f} s and {:.1f} s ({} steps).",
                          d48.max_speed, s48.max_speed, wide[3].max_speed, d48.wall, s48.wall, d48.steps));
 
-  const double eps_a48 = 1.0 / (48 * kRadius);
-  const std::string why = fmt::format("the diffuse interface shifts the jump by O(eps / a) = {:.3f} at n = 48 (Yue et al. 2007; "
-                                      "eps = dr); compared with the radius of the current sharp volume", eps_a48);
+  const double eps_a48 = 1.0 / (48 * kRadius);  // at eps = dr: not loosened when the default width became 1.5 dr
+  const std::string why = fmt::format(
+      "the diffuse interface shifts the jump by O(eps / a) = {:.3f} at n = 48 (Yue et al. 2007; "
+      "eps = dr, kept at the default 1.5 dr); compared with the radius of the current sharp "
+      "volume",
+      eps_a48);
   ctx.check_close("Laplace jump, default l_d, n = 48", d48.laplace_current, d48.pressure, {0.0, eps_a48}, why);
   ctx.check_close("Laplace jump, l_d = 0.002, n = 48", s48.laplace_current, s48.pressure, {0.0, eps_a48}, why);
   ctx.check_true("spurious currents do not grow with the grid, default l_d", "max |u|(n = 48) <= max |u|(n = 24)",

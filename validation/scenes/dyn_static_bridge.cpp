@@ -8,6 +8,7 @@
 #include "framework/scene.hpp"
 #include "rupture/dynamic/dynamic_bridge.hpp"
 #include "rupture/young_laplace_bridge.hpp"
+#include "scenes/dynamic_ladder.hpp"
 #include "scenes/rupture_common.hpp"
 
 namespace {
@@ -15,6 +16,7 @@ using namespace wp::validation;
 using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 using namespace wp::rupture::dynamic;
+using wp::validation::ladder::pc;
 
 struct Case {
   double ti, tj, bond;
@@ -45,6 +47,28 @@ Held hold(const Case& k, int nr, double cahn = GridParams{}.cahn) {
   }
   const FlowState s = b.state();
   return {sum / weight, s.neck_radius, s.neck_z, s.max_speed, s.sharp_volume / v0 - 1.0};
+}
+
+// The exact meniscus at S = 0.4 for volume V: the liquid pressure at the neck, the neck radius and
+// its z. The Young-Laplace P is at sphere i's tip (z = -S/2) and the mean curvature at the neck is
+// P + Bo z (gravity along +z).
+struct Meniscus {
+  double pressure, neck, neck_z;
+};
+Meniscus meniscus(const Case& k, double volume) {
+  const YoungLaplaceBridge yl(angles(volume, k.ti, k.tj, k.bond));
+  const BridgeState eq = yl.equilibrium(0.4);
+  const Profile prof = yl.profile(eq, 2001);
+  const auto it = std::min_element(prof.r.begin(), prof.r.end());
+  const double neck_z = prof.z[static_cast<std::size_t>(it - prof.r.begin())] - 0.2;
+  return {eq.pressure + k.bond * (neck_z + 0.2), *it, neck_z};
+}
+
+// The pressure of the exact meniscus whose neck has radius `neck` (V = 0.1 and 0.101, linear in
+// between): what the model's pressure should be for the neck it has.
+double pressure_for_neck(const Case& k, double neck) {
+  const Meniscus a = meniscus(k, 0.1), b = meniscus(k, 0.101);
+  return a.pressure + (b.pressure - a.pressure) * (neck - a.neck) / (b.neck - a.neck);
 }
 
 // The pressure of the 30/30 bridge against the interface's resolution: eps = 1, 1.5, 2 dr on the
@@ -83,16 +107,12 @@ void run(SceneContext& ctx) {
   Figure fig{"dyn-static-bridge.png", "Static bridge (S = 0.4, V = 0.1): error against Young-Laplace", "radial cell size dr / R",
              "relative error", true, true, {}};
   std::string got;
+  std::vector<double> own_neck;       // the model's P against the exact P of a meniscus with the model's neck, - 1
+  std::vector<double> amplification;  // (1 / r_neck + |kappa_meridian|) / P of the exact meniscus
   for (const Case& k : cases) {
-    const auto bp = angles(0.1, k.ti, k.tj, k.bond);
-    const YoungLaplaceBridge yl(bp);
-    const BridgeState eq = yl.equilibrium(0.4);
-    const Profile prof = yl.profile(eq, 2001);
-    const auto it = std::min_element(prof.r.begin(), prof.r.end());
-    const double neck = *it, neck_z = prof.z[static_cast<std::size_t>(it - prof.r.begin())] - 0.2;
-    // The liquid pressure at the neck: the Young-Laplace P is at sphere i's tip (z = -S/2) and the
-    // mean curvature there is P + Bo z (gravity along +z).
-    const double p_neck = eq.pressure + k.bond * (neck_z + 0.2);
+    const Meniscus exact = meniscus(k, 0.1);
+    const double neck = exact.neck, neck_z = exact.neck_z, p_neck = exact.pressure;
+    amplification.push_back((1.0 / neck + std::abs(p_neck - 1.0 / neck)) / p_neck);
     std::vector<double> ep, en, sp, dv;
     Held last{};
     for (int n : grids) {
@@ -109,32 +129,49 @@ void run(SceneContext& ctx) {
     cols.push_back({"sharp volume drift " + name + " (-)", dv});
     fig.series.push_back({"pressure " + name, "dyn-static-bridge.csv", "dr (R)", "pressure error " + name + " (-)", "line"});
     fig.series.push_back({"neck " + name, "dyn-static-bridge.csv", "dr (R)", "neck error " + name + " (-)", "dashed"});
-    // Tolerances: the diffuse interface is eps = dr wide, so the pressure and neck carry an O(eps)
-    // error; 3 % is eps / neck at the finest default grid (dr = 0.015, neck ~ 0.23) times 0.5.
-    ctx.check_close("pressure at the neck, " + name + ", finest grid", p_neck, last.pressure, wp::core::Tolerance{0.0, 0.03},
-                    "O(eps / neck) diffuse-interface error, eps / neck = 0.065 on the finest default grid");
+    // Tolerances: the pressure and neck carry an O(eps) diffuse-interface error; 3 % is eps / neck
+    // at eps = dr on the finest default grid (dr = 0.015, neck ~ 0.23) times 0.5, kept when the
+    // default width became 1.5 dr.
+    ctx.check_close(
+        "pressure at the neck, " + name + ", finest grid", p_neck, last.pressure, wp::core::Tolerance{0.0, 0.03},
+        "O(eps / neck) diffuse-interface error: half of eps / neck = 0.065 at eps = dr on the finest default "
+        "grid (not loosened for the default 1.5 dr)");
     ctx.check_close("neck radius, " + name + ", finest grid", neck, last.neck, wp::core::Tolerance{0.0, 0.03},
                     "as for the pressure");
     if (k.ti != k.tj || k.bond != 0.0)
       ctx.check_close("neck position z, " + name, neck_z, last.neck_z, wp::core::Tolerance{0.8 / grids.back(), 0.0},
                       "one radial cell: the neck is located at a cell centre on the axis");
-    got += fmt::format("{}: Young-Laplace P at the neck {:.4f}, neck {:.4f} at z = {:+.4f}; finest grid {:.4f}, {:.4f} at z = "
-                       "{:+.4f}; errors in P {} on dr = {}; spurious currents Ca |u| = {:.1e} .. {:.1e}; sharp volume "
-                       "drift {:+.2f} % .. {:+.2f} %. ",
-                       name, p_neck, neck, neck_z, last.pressure, last.neck, last.neck_z,
-                       f3_list(ep), fmt::format("{:.4f}", fmt::join(h, " / ")),
-                       sp.front(), sp.back(), 100 * dv.front(), 100 * dv.back());
+    const double p_own = pressure_for_neck(k, last.neck);
+    own_neck.push_back(last.pressure / p_own - 1.0);
+    got += fmt::format(
+        "{}: Young-Laplace P at the neck {:.4f}, neck {:.4f} at z = {:+.4f}; finest grid {:.4f}, {:.4f} at z = "
+        "{:+.4f} (the exact meniscus with that neck has P = {:.4f}: {}); errors in P {} on dr = {}; spurious "
+        "currents Ca |u| = {:.1e} .. {:.1e}; sharp volume drift {:+.2f} % .. {:+.2f} %. ",
+        name, p_neck, neck, neck_z, last.pressure, last.neck, last.neck_z, p_own, pc(last.pressure / p_own - 1.0),
+        f3_list(ep), fmt::format("{:.4f}", fmt::join(h, " / ")), sp.front(), sp.back(), 100 * dv.front(),
+        100 * dv.back());
   }
   got += profile_resolution(ctx);
-  got += "Finding: the neck is right on every grid; the pressure with eps = dr is 2-12 % low at every angle and does "
-         "not converge. The series above shows why: with eps = dr the discrete tanh profile is under-resolved and "
-         "carries too little surface tension, so the pressure rises toward Young-Laplace as the interface spans more "
-         "cells. At a fixed eps the error falls as (dr / eps)^2 (probed outside the report: 0.8923 -> 0.9356 for eps = "
-         "0.0148 from 54 to 81 columns, 0.9954 -> 1.0058 for eps = 0.0444 from 36 to 54 columns, both -0.078 (dr / "
-         "eps)^2). With eps = 2 dr the sequence converges, and its Richardson limit lies 2.7 % below Young-Laplace, "
-         "beyond its GCI: the sharp-interface limit of the diffuse model is not quite the exact meniscus. A suspect, "
-         "not shown: at 20-40 deg the liquid wedge between the meniscus and the sphere is thinner than the diffuse "
-         "interface for some 7 eps from the contact line. ";
+  const auto [own_lo, own_hi] = std::minmax_element(own_neck.begin(), own_neck.end());
+  const auto [amp_lo, amp_hi] = std::minmax_element(amplification.begin(), amplification.end());
+  got += fmt::format(
+      "Finding: the neck is right on every grid; the pressure at the default eps = {} dr is low on the finest grid, "
+      "and "
+      "its error grows as the grid is refined at a fixed eps / dr (the errors above). It is not the neck's: against "
+      "the "
+      "exact meniscus that has the model's own neck, the pressure is still {} to {} off. At the neck P = 1 / r_neck + "
+      "kappa_meridian is the difference of two curvatures, each {:.1f} to {:.1f} times P in size (summed), so a "
+      "relative "
+      "error in the capillary pressure of the two is amplified that much; the drop and the thread at this width are "
+      "1-4 % low (dyn-static-drop, dyn-interface-pinning). With eps = dr the pressure was 2-12 % low and erratic, from "
+      "the "
+      "lattice potential (dyn-interface-pinning). With eps = 2 dr the sequence converges, but its Richardson limit "
+      "lies "
+      "below Young-Laplace, beyond its GCI: the sharp-interface limit of the diffuse model is not quite the exact "
+      "meniscus. A suspect, not shown: at 20-40 deg the liquid wedge between the meniscus and the sphere is thinner "
+      "than "
+      "the diffuse interface for some 7 eps from the contact line. ",
+      GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
   ctx.thesis_states("Not in the thesis: the dynamic model must hold an equilibrium bridge still (ladder rung 4 of issue 6).");

@@ -73,11 +73,12 @@ void slow_stretching(SceneContext& ctx) {
                        f3_list(tf), fmt::format("{}", fmt::join(cas, " / ")),
                        fmt::format("{:.1e}", fmt::join(drift, " / ")), f3_list(put_back));
   }
-  got += "Finding: for unequal angles the split at the Young-Laplace fold's neck (TF_i 0.875 for 30/50) is not the "
-         "low-Ca limit. Past the fold no equilibrium is left and the bridge collapses on its own capillary time at any "
-         "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (the values above). "
-         "The thesis's FLUENT runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). With eps = dr, S* grows "
-         "under refinement (dyn-grid-study), so an agreement in S* on 32 x 21 cells owes part to the grid. ";
+  got +=
+      "Finding: for unequal angles the split at the Young-Laplace fold's neck (TF_i 0.875 for 30/50) is not the "
+      "low-Ca limit. Past the fold no equilibrium is left and the bridge collapses on its own capillary time at any "
+      "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (the values above). "
+      "The thesis's FLUENT runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). With eps tied to dr, S* "
+      "grows under refinement (dyn-grid-study), so an agreement in S* on 32 x 21 cells owes part to the grid. ";
   got += "Finding: the contact lines move only by Cahn-Hilliard diffusion (no slip on the spheres), with the mobility "
          "M = l_d^2 / Ca of a fixed diffusion length. At low Ca that mobility is large, which brings S* to the "
          "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
@@ -103,12 +104,12 @@ struct GridSeries {
 };
 
 // eps_fixed > 0: the interface width eps / R held fixed (the same diffuse-interface model on every
-// grid); 0: eps = dr, so that the model tends to its sharp-interface limit with the grid.
+// grid); 0: eps tied to dr at the default width, so that the model tends to its sharp-interface limit with the grid.
 GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs,
                        MobilityWeight weight = GridParams{}.mobility_weight) {
   GridSeries g;
   for (int n : grids) {
-    const double cahn = eps_fixed > 0.0 ? eps_fixed / (GridParams{}.r_out / n) : 1.0;
+    const double cahn = eps_fixed > 0.0 ? eps_fixed / (GridParams{}.r_out / n) : GridParams{}.cahn;
     const Run run = stretch(30, 30, 1e-2, n, s_qs, FlowParams{}.diffusion_length, weight, cahn);
     g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
     g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
@@ -139,7 +140,7 @@ void grid_study(SceneContext& ctx) {
   // 1.5 cells across the interface (the Rayleigh-Plateau rung needed eps >= 1.5..2 dr).
   const double eps = 1.5 * GridParams{}.r_out / coarse;
   const GridSeries fixed = grid_series({coarse, medium, fine}, eps, qs.rupture_distance);
-  // The sharp-interface limit: eps = dr on 32 x 21 and the coarse and medium presets.
+  // The sharp-interface limit: eps = 1.5 dr (the default) on 32 x 21 and the coarse and medium presets.
   const GridSeries sharp = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance);
   // The same with a constant mobility (Yue, Zhou & Feng 2010 find the sharp-interface limit for it
   // at a fixed l_d), whose large halo the volume constraint puts back.
@@ -156,54 +157,69 @@ void grid_study(SceneContext& ctx) {
   ctx.figure({"dyn-grid-study.png", "Grid study at Ca = 0.01 (V = 0.1, theta = 30), eps fixed: S* error against cost",
               "wall seconds", "|S* - Richardson estimate|", true, true,
               {{"NS, eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
-  ctx.figure({"dyn-grid-study-s.png", "S* against cells: eps fixed, and eps = dr (sharp-interface limit)", "cells", "S* / R", true,
+  const std::string tied = fmt::format("eps = {} dr", GridParams{}.cahn);
+  ctx.figure({"dyn-grid-study-s.png",
+              "S* against cells: eps fixed, and " + tied + " (sharp-interface limit)",
+              "cells",
+              "S* / R",
+              true,
               false,
               {{"eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "cells (-)", "S* (-)", "points"},
-               {"eps = dr", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"},
-               {"eps = dr, constant mobility", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* constant mobility (-)", "points"}}});
+               {tied, "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"},
+               {tied + ", constant mobility", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* constant mobility (-)",
+                "points"}}});
   ctx.check_true("S* converges monotonically under refinement at fixed eps (ratio of differences > 1)", "> 1", fixed.conv.q,
                  fixed.conv.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
   ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.conv.order,
                  fixed.conv.order >= 1.0 && fixed.conv.order <= 2.0,
                  "the scheme's formal orders: second order in space (first at limited extrema), first order in time with "
                  "dt ~ h^1.5 (capillary limit), so the observed order of S* lies between 1 and 2");
-  ctx.check_true("S* converges as eps = dr falls with the grid (sharp-interface limit)", "> 1", sharp.conv.q, sharp.conv.monotone,
-                 "the model's own limit: without it S* depends on the interface width");
+  ctx.check_true("S* converges as " + tied + " falls with the grid (sharp-interface limit)", "> 1", sharp.conv.q,
+                 sharp.conv.monotone, "the model's own limit: without it S* depends on the interface width");
   const double medium_secs = sharp.secs[2];
   ctx.check_true("medium-grid (72 x 48) rupture run at Ca = 0.01 under 30 s", "< 30 s", medium_secs, medium_secs < 30.0,
                  "issue 6 speed target (wall time of this run, single-threaded, on the machine that wrote the report)");
   ctx.thesis_states("Table 4-3 (Ca ~ 1.4e-5): S* = 0.638 / 0.634 / 0.633 on grids of 5040 / 10800 / 24300 cells.");
-  ctx.we_got(fmt::format("At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. With "
-                         "eps = dr, {}. With eps = dr and a constant mobility, {}.",
-                         qs.rupture_distance, eps, describe(fixed), describe(sharp), describe(sharp_constant)));
-  ctx.we_got("Finding: the constant mobility makes S* far less sensitive to eps = dr than the degenerate weight w (the "
-             "values above), but it has no limit on these grids either: its S* rises by about the same step at each "
-             "refinement (0.6972 on 108 x 72, probed outside the report with `wetparticles bridge-dynamic --volume 0.1 "
-             "--contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-weight constant`: 0.0090 above 72 x 48), as a "
-             "growth in log(1 / eps) would (the moving contact line's classic dependence on its cut-off length; a reading, "
-             "not established here).");
-  ctx.we_got("Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
-             "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
-             "limit does not come: with eps = dr, S* grows as the grid is refined. The degenerate mobility lets "
-             "liquid diffuse only inside the interface layer, so the diffusion that thins the neck shrinks with eps and "
-             "the bridge holds on longer. Scaling M with 1 / eps is not enough (probed outside the report without the "
-             "volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). The liquid that the "
-             "Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a property of the model at a "
-             "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
-             "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
-             "above). The constraint holds the sharp volume but does not give the sharp-interface limit either.");
-  ctx.we_got("Finding: at eps = dr the neck's pinch-off is driven by Cahn-Hilliard diffusion, not by the contact "
-             "lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R gives 0.7472 / 0.7876 on 32 x 21 / 48 x 32 "
-             "against 0.7442 / 0.7818 without slip (probed with `wetparticles bridge-dynamic --volume 0.1 "
-             "--contact-angles-deg 30 --ca 0.01 --grid 32 --slip-length 0.3`); with l_d = 0.01 and l_s = 0.3, S* = 1.319 "
-             "on 32 x 21 (the 48 x 32 run blew up). Also probed outside the report at Ca = 0.01, without the volume constraint (the code was not kept): a mobility cut to 1 % farther "
-             "than l_d from the walls raises S* from 0.730 to 0.955 on 32 x 21 (0.771 to 1.06 on 48 x 32); a mobility "
-             "weight truncated at |phi| = 0.95 gives 0.935 on 48 x 32 (drift 1.5 %); a conservative Allen-Cahn "
-             "interface (no chemical-potential diffusion, sharpening flux of speed 5 v) keeps the sharp volume within "
-             "1 % but had not ruptured at S = 1.2 on 32 x 21, where it blew up at the contact line. A flux-corrected "
-             "Cahn-Hilliard (the same sharpening added) halves the drift (5.5 to 3.0 %) and raises S* 4 %. Every "
-             "cut in the diffusion ruptures later, and so does every refinement of eps = dr (the grid trend above); "
-             "the wall-localized mobility loses as much liquid as the default (5.9 %), over its longer run.");
+  ctx.we_got(
+      fmt::format("At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. With "
+                  "{}, {}. With {} and a constant mobility, {}.",
+                  qs.rupture_distance, eps, describe(fixed), tied, describe(sharp), tied, describe(sharp_constant)));
+  ctx.we_got(
+      "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w "
+      "(the values above), but it has no limit on these grids either. With eps = dr (the default before the "
+      "lattice potential, dyn-interface-pinning, made it 1.5 dr) its S* rose by about the same step at each "
+      "refinement: 0.6736 / 0.6809 / 0.6882 on 32 / 48 / 72 columns and 0.6972 on 108 x 72 (probed with "
+      "`wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-weight "
+      "constant --interface-cells 1`), as a growth in log(1 / eps) would (the moving contact line's classic "
+      "dependence on its cut-off length; a reading, not established here).");
+  ctx.we_got(
+      "Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
+      "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
+      "limit does not come: with eps tied to dr, S* grows as the grid is refined (at eps = dr and at 1.5 dr). The "
+      "degenerate mobility lets "
+      "liquid diffuse only inside the interface layer, so the diffusion that thins the neck shrinks with eps and "
+      "the bridge holds on longer. Scaling M with 1 / eps is not enough (probed outside the report without the "
+      "volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). The liquid that the "
+      "Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a property of the model at a "
+      "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
+      "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
+      "above). The constraint holds the sharp volume but does not give the sharp-interface limit either.");
+  ctx.we_got(
+      "Finding (probed at eps = dr, the default before): the neck's pinch-off is driven by Cahn-Hilliard "
+      "diffusion, not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R gives 0.7472 / "
+      "0.7876 on 32 x 21 / 48 x 32 "
+      "against 0.7442 / 0.7818 without slip (probed with `wetparticles bridge-dynamic --volume 0.1 "
+      "--contact-angles-deg 30 --ca 0.01 --grid 32 --slip-length 0.3 --interface-cells 1`); with l_d = 0.01 and l_s = "
+      "0.3, S* = 1.319 "
+      "on 32 x 21 (the 48 x 32 run blew up). Also probed outside the report at Ca = 0.01, without the volume "
+      "constraint (the code was not kept): a mobility cut to 1 % farther "
+      "than l_d from the walls raises S* from 0.730 to 0.955 on 32 x 21 (0.771 to 1.06 on 48 x 32); a mobility "
+      "weight truncated at |phi| = 0.95 gives 0.935 on 48 x 32 (drift 1.5 %); a conservative Allen-Cahn "
+      "interface (no chemical-potential diffusion, sharpening flux of speed 5 v) keeps the sharp volume within "
+      "1 % but had not ruptured at S = 1.2 on 32 x 21, where it blew up at the contact line. A flux-corrected "
+      "Cahn-Hilliard (the same sharpening added) halves the drift (5.5 to 3.0 %) and raises S* 4 %. Every "
+      "cut in the diffusion ruptures later, and so does every refinement of the tied width (the grid trend above); "
+      "the wall-localized mobility loses as much liquid as the default (5.9 %), over its longer run.");
 }
 
 // The contact lines move by Cahn-Hilliard diffusion: S* and the sharp-volume budget (the liquid

@@ -148,16 +148,17 @@ void fig_4_15_17(SceneContext& ctx) {
       "Finding: the thesis's asymptotes for cases 2 and 3 ({:.2f} / {:.2f}) lie above both its simplified model and "
       "the exact quasi-static S* ({:.3f} / {:.3f}, Young-Laplace), by {} / {}: even a converged solver that reaches "
       "the quasi-static limit at low Ca, We and Bo would not meet them (quasi-static-asymptotes compares them "
-      "further). Case 1's asymptote is {} from Young-Laplace. Our solver is not yet fit for cases 2 and 3: their "
-      "contact lines lie at r = 0.55-0.7, near the outer boundary r_out = 0.8 where the sphere-fitted cells are "
-      "most skewed. Probed outside the report with the walls held still from the exact equilibrium at 0.8 S* (the "
-      "code was not kept): the neck of V = 0.2, 20 deg settles 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = "
-      "0.3, 30 deg: 4.7 %), so the stretched bridge ruptures below the quasi-static S* (0.661 here; on 48 x 32 "
-      "0.638 without the volume constraint, and with it the run blew up as the neck closed); V = 0.3, 10 deg blows "
-      "up near its contact line, and a domain of r_out = 0.9 blew up as well.",
+      "further). Case 1's asymptote is {} from Young-Laplace. Here cases 2 and 3 give S* {:.3f} / {:.3f} on {} x {} "
+      "cells, {} / {} from Young-Laplace. Their contact lines lie at r = 0.55-0.7, near the outer boundary r_out = 0.8 "
+      "where the sphere-fitted cells are most skewed. With eps = dr (the default before the lattice potential made it "
+      "1.5 dr, dyn-interface-pinning) case 2 ruptured below the quasi-static S* (0.661) and case 3 blew up near its "
+      "contact line; probed then with the walls held still from the exact equilibrium at 0.8 S* (the code was not "
+      "kept), the neck of V = 0.2, 20 deg settled 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = 0.3, 30 deg: "
+      "4.7 %), and a domain of r_out = 0.9 blew up as well.",
       kCases[1].asymptote_we_bo, kCases[2].asymptote_we_bo, young_laplace[1], young_laplace[2],
       pct(kCases[1].asymptote_we_bo, young_laplace[1]), pct(kCases[2].asymptote_we_bo, young_laplace[2]),
-      pct(kCases[0].asymptote_we_bo, young_laplace[0])));
+      pct(kCases[0].asymptote_we_bo, young_laplace[0]), ours[1], ours[2], nr, 2 * nr / 3,
+      pct(ours[1], young_laplace[1]), pct(ours[2], young_laplace[2])));
 }
 
 const SceneInfo kInfo{"fig4-15-17", "S* against We, Ca and Bo for the cases (0.1, 30), (0.2, 20), (0.3, 10 deg)",

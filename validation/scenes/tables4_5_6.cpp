@@ -145,10 +145,14 @@ void tables_4_5_6(SceneContext& ctx) {
                     "first at low Ca, and the angle effect fades at high Ca (4.8.3.1). The Weber number is not stated; "
                     "Table 4-1's conditions (1 mm/s, R = 1 mm, water's density and surface tension) \"remain unchanged "
                     "unless otherwise specified\", which read literally sets Ca by the viscosity at We = 1.4e-5.");
-  ctx.we_got(got + "Two readings of the Weber number, both from the Young-Laplace equilibrium at 0.8 of the quasi-static S*: "
-                   "Table 4-1's water at R = 1 mm, Ca set by the speed (We = Ca^2 / Oh^2: 0.072 at Ca = 1e-3, 7.2 at 1e-2), "
-                   "and We = 0.01 (the thesis's bound for negligible inertia, 4.7: We < 1e-2) with the implicit viscous term. The interface width is "
-                   "eps = dr, whose S* grows under refinement (dyn-grid-study), so our grid spread is large at Ca = 1e-2. ");
+  ctx.we_got(
+      got +
+      "Two readings of the Weber number, both from the Young-Laplace equilibrium at 0.8 of the quasi-static S*: "
+      "Table 4-1's water at R = 1 mm, Ca set by the speed (We = Ca^2 / Oh^2: 0.072 at Ca = 1e-3, 7.2 at 1e-2), "
+      "and We = 0.01 (the thesis's bound for negligible inertia, 4.7: We < 1e-2) with the implicit viscous term. " +
+      fmt::format("The interface width is the default eps = {} dr, whose S* grows under refinement "
+                  "(dyn-grid-study), so our grid spread is large at Ca = 1e-2. ",
+                  GridParams{}.cahn));
   // [case][Ca]: case 5 (30/40), 6 (30/50); Ca 1e-3, 1e-2
   auto pair_s = [](const Reading& r, int m) { return fmt::format("{:.3f} / {:.3f}", r.s[0][m], r.s[1][m]); };
   auto pair_tf = [](const Reading& r, int m) { return fmt::format("{:.3f} / {:.3f}", r.tf[0][m], r.tf[1][m]); };

@@ -428,17 +428,20 @@ struct DynamicBridge::Impl {
     return {v, slope};
   }
 
-  // VolumeConstraint::interface_shift: one Newton step on delta (delta ~ 1e-5 per step; the next
-  // step takes up the O(delta^2) remainder, since every step aims at the initial volume).
+  // VolumeConstraint::interface_shift: Newton steps on delta (delta ~ 1e-5 per time step) until the
+  // sharp volume is the initial one to round-off, at most four (cells entering or leaving the
+  // interface, as at pinch-off, change the slope; a remainder is taken up by the next time step).
   void hold_sharp_volume() {
-    const auto [v, slope] = sharp_volume_and_slope();
-    if (!(slope > 0.0)) return;  // no interface cell: nothing to shift
-    const double delta = (target_volume - v) / slope;
-    for (int j = 0; j < g.nz(); ++j)
-      for (int i = 0; i < g.nr(); ++i) {
-        const double ph = clip(phi[idx(i, j)]);
-        phi[idx(i, j)] += delta * (1.0 - ph * ph);
-      }
+    for (int it = 0; it < 4; ++it) {
+      const auto [v, slope] = sharp_volume_and_slope();
+      if (!(slope > 0.0) || std::abs(target_volume - v) <= 1e-13 * target_volume) return;  // no interface, or held
+      const double delta = (target_volume - v) / slope;
+      for (int j = 0; j < g.nz(); ++j)
+        for (int i = 0; i < g.nr(); ++i) {
+          const double ph = clip(phi[idx(i, j)]);
+          phi[idx(i, j)] += delta * (1.0 - ph * ph);
+        }
+    }
   }
 
   // A linear cell operator y = F(x) with a 3 x 3 stencil, probed with 9 colourings into triplets

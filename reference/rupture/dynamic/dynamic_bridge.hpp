@@ -69,8 +69,8 @@ enum class ViscousScheme { explicit_euler, implicit_euler };
 
 // The sharp (phi > 0) volume. The Cahn-Hilliard step conserves the integral of phi but lets the
 // phi > 0 region shrink into the bulk shift of the phases and a halo of dissolved liquid in the gas
-// (Yue, Zhou & Feng 2007): 5-13 % of the bridge up to rupture on 32 x 21 cells with eps = dr, more
-// with a wider interface (dyn-slow-stretching, dyn-grid-study). interface_shift
+// (Yue, Zhou & Feng 2007): 10-24 % of the bridge up to rupture on 32 x 21 cells with eps = 1.5 dr
+// (more at low Ca and with a wider interface; dyn-slow-stretching, dyn-grid-study). interface_shift
 // holds the sharp volume at its initial value by a global (Lagrange-multiplier) constraint after
 // every step, phi += delta (1 - phi^2): for the tanh profile a uniform normal shift of the
 // interface by sqrt(2) eps delta, which puts the lost liquid back on the interface. none: the
@@ -82,7 +82,11 @@ struct GridParams {
   int nr = 96;           // cells in r, [8, 2048]
   int nz = 64;           // cells between the walls, [8, 2048]
   double r_out = 0.8;    // outer (pressure) boundary r / R, (0, 0.99] for spheres
-  double cahn = 1.0;     // interface width eps in units of the radial cell size dr, [0.5, 4]
+  // Interface width eps in units of the radial cell size dr, [0.5, 4]. 1.5: at eps = dr the discrete
+  // interface's energy depends on its position in the cell (+-1e-3, discrete_interface_tension.hpp),
+  // which the Laplace pressure picks up times radius / dr (-12 % on a thread 17 cells in radius);
+  // at 1.5 dr that potential is 260 x weaker (scene dyn-interface-pinning).
+  double cahn = 1.5;
   double cfl = 0.25;     // safety factor on every explicit time-step limit, (0, 1]
   MobilityWeight mobility_weight = MobilityWeight::degenerate;
   ViscousScheme viscous = ViscousScheme::explicit_euler;
