@@ -62,4 +62,5 @@ TEST(DiscreteInterfaceTension, BadInputNamesTheParameter) {
     EXPECT_EQ(e.parameter(), "cahn");
   }
   EXPECT_THROW(lattice_potential(1.0, 1), wp::core::ParameterError);
+  EXPECT_THROW(discrete_interface_tension(1.0, 0.0, 2.0), wp::core::ParameterError);  // window below 4 eps
 }

@@ -25,13 +25,14 @@ struct ThreadPressure {
   int n = 0;
   double cahn = 1.0, a_cells = 0.0;        // eps / dr; sharp radius / dr
   double measured = 0.0, predicted = 0.0;  // p a / sigma - 1
+  double window_spread = 0.0;              // |prediction with a relaxing window of 16 eps - with 8 eps|
   double wall = 0.0;
 };
 
 // p a / sigma = sigma_h + (a / h) d sigma_h / d offset: E = 2 pi a L sigma_h(a), V = pi a^2 L, p = dE / dV;
 // the interface lies a / h - 1/2 cells past the centre of the cell it is in.
-double predicted_error(double cahn, double a_cells) {
-  const DiscreteInterfaceTension t = discrete_interface_tension(cahn, a_cells - 0.5);
+double predicted_error(double cahn, double a_cells, double window = 12.0) {
+  const DiscreteInterfaceTension t = discrete_interface_tension(cahn, a_cells - 0.5, window);
   return t.sigma - 1.0 + a_cells * t.slope;
 }
 
@@ -52,6 +53,7 @@ ThreadPressure run_thread(int n, double cahn) {
   r.a_cells = a * n;
   r.measured = s.liquid_pressure * a - 1.0;
   r.predicted = predicted_error(cahn, r.a_cells);
+  r.window_spread = std::abs(predicted_error(cahn, r.a_cells, 16.0) - predicted_error(cahn, r.a_cells, 8.0));
   r.wall = seconds_since(t0);
   return r;
 }
@@ -135,7 +137,8 @@ void run(SceneContext& ctx) {
   const LatticePotential l1 = lattice_potential(1.0), l15 = lattice_potential(1.5), l2 = lattice_potential(2.0);
   ctx.we_got(fmt::format(
       "The discrete planar interface (rupture/dynamic/discrete_interface_tension: the minimum of the solver's discrete "
-      "free energy at a fixed volume) has sigma_h / sigma = {:.4f} / {:.4f} / {:.4f} at eps = 1 / 1.5 / 2 dr, and its "
+      "free energy at a fixed volume, relaxed within 12 eps of the interface) has sigma_h / sigma = {:.4f} / {:.4f} / "
+      "{:.4f} at eps = 1 / 1.5 / 2 dr, and its "
       "energy changes with the interface's position in its cell by +-{:.1e} / {:.1e} / {:.1e} (potential.png, "
       "lattice.csv). "
       "The Laplace pressure is dE / dV, so for a thread p a / sigma = sigma_h + (a / dr) d sigma_h / d offset: the "
@@ -156,18 +159,22 @@ void run(SceneContext& ctx) {
       "corrections) is at most {:.2f} % at eps = 1.5 dr, where the potential is {:.0f} x weaker and the spread is "
       "{:.2f} %. "
       "This is the pinning behind rung 1's and rung 4's pressure errors with eps = dr, and behind the thread that did "
-      "not "
-      "grow at eps = dr in rung 3 (dyn-rayleigh-plateau); it is why the solver's default interface width is eps = {} "
+      "not grow at eps = dr in rung 3 (dyn-rayleigh-plateau); it is why the solver's default interface width is eps = "
+      "{} "
       "dr.",
       spread(meas[0]), resid1, resid15, l1.half_amplitude / l15.half_amplitude, spread(meas[1]), GridParams{}.cahn));
 
+  double window = 0.0;  // the prediction's own uncertainty: half its change from a window of 8 to 16 eps
+  for (const auto& r : runs[0]) window = std::max(window, 50 * r.window_spread);
   const double tol =
-      100 * (resid15 / 100) * 1.5 * 1.5;  // the unexplained part at 1.5 dr, scaled by (dr / eps)^2 to eps = dr
+      resid15 * 1.5 * 1.5 + window;  // the unexplained part at 1.5 dr, scaled by (dr / eps)^2 to eps = dr
   ctx.check_true(
       "the lattice potential predicts the thread's pressure error at eps = dr",
       fmt::format("every grid within {:.2f} %", tol), fmt::format("largest difference {:.2f} %", resid1), resid1 <= tol,
-      "the rest of the error, measured at eps = 1.5 dr where the potential is negligible, scaled by (dr / eps)^2 "
-      "to eps = dr (a truncation error)");
+      fmt::format("the rest of the error, measured at eps = 1.5 dr where the potential is negligible, scaled by "
+                  "(dr / eps)^2 to eps = dr (a truncation error), plus the prediction's own uncertainty: half its "
+                  "change between relaxing windows of 8 and 16 eps ({:.2f} %)",
+                  window));
   ctx.check_true(
       "the spread over grids falls at least tenfold from eps = dr to 1.5 dr", "spread(1.5 dr) < spread(dr) / 10",
       fmt::format("{:.2f} % vs {:.2f} %", spread(meas[1]), spread(meas[0])), spread(meas[1]) < spread(meas[0]) / 10,

@@ -11,13 +11,11 @@
 namespace wp::rupture::dynamic {
 namespace {
 
-constexpr double kHalfWidth = 20.0;  // the 1D domain's half-width / eps: tails below 1e-12 at its ends
-
 // The constrained minimum of the discrete energy (in units of eps = 1, sigma = 1) with cell centres
 // at x_i = (i - m - offset) h: the interface starts at x = 0, `offset` cells past centre m.
-double constrained_minimum(double cahn, double offset) {
+double constrained_minimum(double cahn, double offset, double window) {
   const double h = 1.0 / cahn, lambda = 3.0 / (2.0 * std::sqrt(2.0));
-  const int m = static_cast<int>(std::ceil(kHalfWidth / h)), n = 2 * m + 1;
+  const int m = static_cast<int>(std::ceil(window / h)), n = 2 * m + 1;
   Eigen::VectorXd phi(n);
   for (int i = 0; i < n; ++i) phi(i) = std::tanh((i - m - offset) * h / std::sqrt(2.0));
   const double volume = phi.segment(1, n - 2).sum();  // held: the ends stay at the tanh tails
@@ -55,12 +53,13 @@ double constrained_minimum(double cahn, double offset) {
 
 }  // namespace
 
-DiscreteInterfaceTension discrete_interface_tension(double cahn, double offset) {
+DiscreteInterfaceTension discrete_interface_tension(double cahn, double offset, double window) {
   core::require_range("cahn", cahn, 0.5, 4.0);
   core::require_finite("offset", offset);
+  core::require_range("window", window, 4.0, 50.0);
   const double o = offset - std::floor(offset), d = 1e-4;  // central difference of the smooth potential
-  return {constrained_minimum(cahn, o),
-          (constrained_minimum(cahn, o + d) - constrained_minimum(cahn, o - d)) / (2.0 * d)};
+  return {constrained_minimum(cahn, o, window),
+          (constrained_minimum(cahn, o + d, window) - constrained_minimum(cahn, o - d, window)) / (2.0 * d)};
 }
 
 LatticePotential lattice_potential(double cahn, int samples) {

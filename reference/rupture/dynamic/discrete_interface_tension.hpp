@@ -17,9 +17,13 @@ struct DiscreteInterfaceTension {
 };
 
 // cahn = eps / h in [0.5, 4]; offset = the interface's position past a cell centre, in cells (any
-// real number; the result has period 1 and is even in it). Throws core::ParameterError for a
-// cahn out of range and core::SolverError if the constrained Newton iteration does not converge.
-DiscreteInterfaceTension discrete_interface_tension(double cahn, double offset);
+// real number; the result has period 1 and is even in it); window = the half-width / eps of the
+// cells that relax, [4, 50], beyond which phi is held at the tanh tail. The window matters: at a
+// fixed volume the bulk takes up part of the interface's move, and it can only where the mobility
+// reaches (the solver's degenerate weight freezes the bulk); at eps = h the slope moves by some 6 %
+// from a window of 12 eps to one of 20. Throws core::ParameterError for an argument out of range and
+// core::SolverError if the constrained Newton iteration does not converge.
+DiscreteInterfaceTension discrete_interface_tension(double cahn, double offset, double window = 12.0);
 
 // Half the range of sigma over the offset (the lattice potential's amplitude), relative to its
 // mean, sampled at `samples` offsets in [0, 1/2] (>= 2).
