@@ -184,14 +184,20 @@ void grid_study(SceneContext& ctx) {
       fmt::format("At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. With "
                   "{}, {}. With {} and a constant mobility, {}.",
                   qs.rupture_distance, eps, describe(fixed), tied, describe(sharp), tied, describe(sharp_constant)));
-  ctx.we_got(
-      "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w "
-      "(the values above), but it has no limit on these grids either. With eps = dr (the default before the "
-      "lattice potential, dyn-interface-pinning, made it 1.5 dr) its S* rose by about the same step at each "
-      "refinement: 0.6736 / 0.6809 / 0.6882 on 32 / 48 / 72 columns and 0.6972 on 108 x 72 (probed with "
-      "`wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-weight "
-      "constant --interface-cells 1`), as a growth in log(1 / eps) would (the moving contact line's classic "
-      "dependence on its cut-off length; a reading, not established here).");
+  const Convergence& cm = sharp_constant.conv;
+  ctx.we_got(fmt::format(
+      "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w (the "
+      "values above). {} With eps = dr (the default before the lattice potential, dyn-interface-pinning, made it "
+      "1.5 dr) its S* rose by about the same step at each refinement: 0.6736 / 0.6809 / 0.6882 on 32 / 48 / 72 "
+      "columns and 0.6972 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 "
+      "--ca 0.01 --grid 108 --mobility-weight constant --interface-cells 1`), as a growth in log(1 / eps) would (the "
+      "moving contact line's classic dependence on its cut-off length; a reading, not established here).",
+      cm.monotone && cm.order >= 0.5
+          ? fmt::format("At the default width it converges monotonically (ratio of differences {:.2f}, observed order "
+                        "{:.2f}, Richardson S* {:.4f}), but the constraint puts back {:.0f} % of the liquid on the "
+                        "coarsest grid, so w stays the default.",
+                        cm.q, cm.order, cm.limit, 100 * sharp_constant.put_back[0])
+          : std::string("It has no limit on these grids either.")));
   ctx.we_got(
       "Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
       "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
@@ -235,6 +241,7 @@ void contact_line_mobility(SceneContext& ctx) {
             "l_d / R", "put back / V0", true, true, {}};
   std::string got;
   double held = 0.0;  // the largest sharp-volume drift of the runs
+  bool any_failed = false;
   const std::vector<std::pair<MobilityWeight, std::string>> weights{
       {MobilityWeight::degenerate_squared, "w^2"}, {MobilityWeight::degenerate, "w"}, {MobilityWeight::constant, "constant"}};
   for (int nr : {32, 48})
@@ -248,6 +255,7 @@ void contact_line_mobility(SceneContext& ctx) {
         } catch (const wp::core::SolverError& e) {  // part of the finding: the run and its failure are reported
           s.push_back(std::numeric_limits<double>::quiet_NaN()), drift.push_back(std::numeric_limits<double>::quiet_NaN());
           got += fmt::format("{} x {} mobility {}, l_d = {}: {}. ", nr, 2 * nr / 3, label, ld, e.what());
+          any_failed = true;
         }
       }
       const std::string name = fmt::format("{} x {} mobility {}", nr, 2 * nr / 3, label);
@@ -274,12 +282,13 @@ void contact_line_mobility(SceneContext& ctx) {
                                "Ca): w^2 stops most of it at the cost of stiffer contact lines (probed on 48 x 32 outside the report, without the volume constraint: drift "
                                "1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 / 0.637 / 0.611; on 72 x 48: 0.65 / 0.58 % "
                                "at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), but it blows up where the contact lines are stiffest "
-                               "(the failures listed above; 16 x 10 cells at Ca = 0.1, We = 720), so w stays the default. "
-                               "With the volume constraint w^2 fails in more of these runs. Its pinch-off is violent "
+                               "({}16 x 10 cells at Ca = 0.1, We = 720, with eps = dr), so w stays the default. "
+                               "With eps = dr and the volume constraint w^2 failed in more of these runs. Its pinch-off is violent "
                                "without the constraint too: on 32 x 21 at l_d = 0.1 the unconstrained run blows up at "
                                "t = 0.324, 0.013 after its rupture at t = 0.311 (probed outside the report), and the constraint's "
                                "slightly later pinch-off meets that instability before the neck has closed.",
-                               qs.rupture_distance, held));
+                               qs.rupture_distance, held,
+                               any_failed ? "the failures listed above; " : "none of these runs here; "));
 }
 
 const SceneInfo kMob{"dyn-contact-line-mobility", "Dynamic solver: S* and the liquid moved out of phi > 0 against the contact-line diffusion length", "4.5 (solver sensitivity)"};
