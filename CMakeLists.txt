@@ -11,7 +11,7 @@ endif()
 
 option(WP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(WP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (at -O1 -g1)" OFF)
 
 # Warnings on, for our own targets only (imported targets are SYSTEM).
 add_library(wp_warnings INTERFACE)
@@ -19,7 +19,9 @@ add_library(wp_warnings INTERFACE)
 target_compile_options(wp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(WP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g1 after the build type's flags: ASan's recommended level, with line tables for its reports;
+  # it compiles in half the time of -O2 -g (CI builds everything twice).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

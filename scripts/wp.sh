@@ -10,6 +10,7 @@ BUILD_PACKAGES=(g++ make cmake git ca-certificates libeigen3-dev libgsl-dev libb
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib)
 TEST_PACKAGES=(clang libclang-rt-14-dev python3-vtk9)
 JOBS=$(nproc)
+phase() { echo "== [$(date -u +%T)] $*"; }  # a timestamped step of the log
 
 install_packages() {
   local missing=()
@@ -17,7 +18,7 @@ install_packages() {
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -gt 0 ]; then
-    echo "== installing: ${missing[*]}"
+    phase "installing: ${missing[*]}"
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq
     apt-get install -y -qq --no-install-recommends "${missing[@]}"
@@ -26,25 +27,26 @@ install_packages() {
 
 build() {  # build DIR [cmake options]
   local dir=$1; shift
-  echo "== building $dir"
+  phase "building $dir"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; exit 1; }
   cmake --build "$dir" -j "$JOBS"
 }
 
 run_tests() {
   build build
-  echo "== tests (Release)"
+  phase "tests (Release)"
   ctest --test-dir build --output-on-failure -j "$JOBS"
-  echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
+  phase "tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
   build build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWP_SANITIZE=ON -DWP_BUILD_BENCHMARKS=OFF
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 WP_SANITIZED=1 \
     ctest --test-dir build-asan --output-on-failure -j "$JOBS"
-  echo "== fuzzing the parsers (bounded)"
+  phase "fuzzing the parsers (bounded)"
   bash fuzz/run.sh "${WP_FUZZ_SECONDS:-30}"
-  echo "== find_package(wetparticles) from another project"
+  phase "find_package(wetparticles) from another project"
   bash tests/package/run.sh build
-  echo "== final: every test suite"
+  phase "final: every test suite"
   ctest --test-dir build -j "$JOBS"
+  phase "done"
 }
 
 case "${1:-}" in
