@@ -281,14 +281,14 @@ void contact_line_mobility(SceneContext& ctx) {
                                "about -0.97, the liquid's equilibrium bulk shift), and the halo grows as Ca falls (M = l_d^2 / "
                                "Ca): w^2 stops most of it at the cost of stiffer contact lines (probed on 48 x 32 outside the report, without the volume constraint: drift "
                                "1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 / 0.637 / 0.611; on 72 x 48: 0.65 / 0.58 % "
-                               "at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), but it blows up where the contact lines are stiffest "
+                               "at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), but it has blown up where the contact lines are stiffest "
                                "({}16 x 10 cells at Ca = 0.1, We = 720, with eps = dr), so w stays the default. "
                                "With eps = dr and the volume constraint w^2 failed in more of these runs. Its pinch-off is violent "
                                "without the constraint too: on 32 x 21 at l_d = 0.1 the unconstrained run blows up at "
                                "t = 0.324, 0.013 after its rupture at t = 0.311 (probed outside the report), and the constraint's "
                                "slightly later pinch-off meets that instability before the neck has closed.",
                                qs.rupture_distance, held,
-                               any_failed ? "the failures listed above; " : "none of these runs here; "));
+                               any_failed ? "the failures listed above; " : ""));
 }
 
 const SceneInfo kMob{"dyn-contact-line-mobility", "Dynamic solver: S* and the liquid moved out of phi > 0 against the contact-line diffusion length", "4.5 (solver sensitivity)"};
