@@ -116,7 +116,7 @@ TEST(BedRun, CliInterruptAndResumeMatchUninterrupted) {
   ASSERT_EQ(r.status, 0) << r.out;
   const auto whole = nlohmann::json::parse(r.out);
   const std::string ck = (dir / "ck.bin").string();
-  const bool sanitized = std::getenv("WP_SANITIZED") != nullptr;  // 3-10x slower start-up
+  const bool sanitized = wp::test::sanitized();  // 3-10x slower start-up
   const std::string cmd = std::string(sanitized ? "timeout -s INT 2 " : "timeout -s INT 0.4 ") + std::string(WP_CLI) + " bed" + common + " --checkpoint " + ck +
                           " --checkpoint-every 10 > /dev/null 2>&1";
   const int st = std::system(cmd.c_str());

@@ -15,6 +15,7 @@
 #include "rupture/dynamic/capillary_references.hpp"
 #include "rupture/dynamic/dynamic_bridge.hpp"
 #include "rupture/young_laplace_bridge.hpp"
+#include "support.hpp"
 
 using namespace wp::rupture;
 using namespace wp::rupture::dynamic;
@@ -170,6 +171,8 @@ TEST(DynamicBridge, ImplicitViscosityFollowsTheExplicitRunWithFewerSteps) {
 // without it, where 17-19 % of the liquid is lost): the scene dyn-grid-study checks the order on
 // 48 / 72 / 108 columns (1.56).
 TEST(DynamicBridge, RuptureDistanceConvergesAtFixedInterfaceWidth) {
+  // 65 s under the sanitizers, for code the shorter rupture tests run there as well
+  if (wp::test::sanitized()) GTEST_SKIP() << "a Release-build physics test";
   std::vector<double> s;
   for (int n : {24, 36, 54}) {
     FlowCase c = sphere_bridge(n, 1.0, 0.01);
@@ -228,6 +231,8 @@ TEST(DynamicBridge, DropOscillatesAtRayleighsFrequency) {
 // Rung 3 (coarse): a thread of radius 0.2 with a sinusoidal neck (k a = 0.7, d0 = 0.02) between two
 // mirror planes, nr = 24, eps = 2 dr, pinches off before twice the linear break-up time.
 TEST(DynamicBridge, LiquidThreadPinchesOff) {
+  // 75 s under the sanitizers; the mirror-plane rupture test covers ruptured() there
+  if (wp::test::sanitized()) GTEST_SKIP() << "a Release-build physics test";
   const double a = 0.2, ka = 0.7, k = ka / a, gap = pi / k, r_out = 3.0 * a;
   FlowCase c = static_drop(24);
   c.gap = gap;
