@@ -101,8 +101,8 @@ TEST(DynamicBridge, ConservesTheLiquidAndIsDeterministic) {
 // The volume constraint holds the sharp volume where the Cahn-Hilliard step alone loses it (at
 // Ca = 1e-3, where the mobility l_d^2 / Ca is large: 3.4 % in 400 steps on 24 x 16), and puts that
 // liquid back on the interface. A normal shift that restores a fraction f of the volume V moves a
-// neck of radius r by f V / A (A the interface area), about 0.5 f r here: the neck moves by less
-// than f (measured 2.3 % for f = 3.3 %).
+// neck of radius r by f V / A (A the interface area), a fraction f V / (A r) of it, below f for
+// this bridge (V / (A r) about 0.5; the flow adds to it): measured 2.3 % for f = 3.3 %.
 TEST(DynamicBridge, VolumeConstraintHoldsTheSharpVolume) {
   auto run = [](VolumeConstraint v) {
     FlowCase c = sphere_bridge(24, 1.0, 1e-3);

@@ -132,18 +132,17 @@ void run(SceneContext& ctx) {
   ctx.thesis_states(
       "Not in the thesis (its FLUENT VOF model has no diffuse interface). Issue 6, ladder rung 1: the capillary "
       "pressure must be right. Case: a straight liquid thread a = 0.35 R between two mirror planes 0.5 R apart, "
-      "r_out = R, Ca = 1, We = 100, air/water ratios, the default l_d, walls still, run to t = 0.25 R/v; "
-      "Laplace's p = sigma / a with a from the current sharp volume.");
+      "r_out = R, Ca = 1, We = 100, air/water ratios, the default l_d, walls still, run to t = 0.25 R/v; Laplace's "
+      "p = sigma / a with a from the current sharp volume.");
   const LatticePotential l1 = lattice_potential(1.0), l15 = lattice_potential(1.5), l2 = lattice_potential(2.0);
   ctx.we_got(fmt::format(
-      "The discrete planar interface (rupture/dynamic/discrete_interface_tension: the minimum of the solver's discrete "
-      "free energy at a fixed volume, relaxed within 12 eps of the interface) has sigma_h / sigma = {:.4f} / {:.4f} / "
-      "{:.4f} at eps = 1 / 1.5 / 2 dr, and its "
-      "energy changes with the interface's position in its cell by +-{:.1e} / {:.1e} / {:.1e} (potential.png, "
-      "lattice.csv). "
-      "The Laplace pressure is dE / dV, so for a thread p a / sigma = sigma_h + (a / dr) d sigma_h / d offset: the "
-      "lattice potential's slope enters multiplied by the radius in cells, up to 2 pi A a / dr = {} at a = 20 dr with "
-      "eps = dr, and {} with eps = 1.5 dr. At eps = dr the pressure error does not fall under refinement; it grows.",
+      "The discrete planar interface (rupture/dynamic/discrete_interface_tension: the minimum of the solver's "
+      "discrete free energy at a fixed volume, relaxed within 12 eps of the interface) has sigma_h / sigma = {:.4f} "
+      "/ {:.4f} / {:.4f} at eps = 1 / 1.5 / 2 dr, and its energy changes with the interface's position in its cell "
+      "by +-{:.1e} / {:.1e} / {:.1e} (potential.png, lattice.csv). The Laplace pressure is dE / dV, so for a thread "
+      "p a / sigma = sigma_h + (a / dr) d sigma_h / d offset: the lattice potential's slope enters multiplied by the "
+      "radius in cells, up to 2 pi A a / dr = {} at a = 20 dr with eps = dr, and {} with eps = 1.5 dr. At eps = dr "
+      "the pressure error does not fall under refinement; it grows.",
       l1.mean, l15.mean, l2.mean, l1.half_amplitude, l15.half_amplitude, l2.half_amplitude,
       pc(2 * pi * l1.half_amplitude * 20), pc(2 * pi * l15.half_amplitude * 20)));
   std::string rows;
@@ -153,21 +152,18 @@ void run(SceneContext& ctx) {
   ctx.we_got("Thread pressure error, measured (lattice-potential prediction): " + rows);
   const double resid1 = max_abs_difference(meas[0], pred[0]), resid15 = max_abs_difference(meas[1], pred[1]);
   ctx.we_got(fmt::format(
-      "The prediction, which has no free parameter, follows the measured error at eps = dr (spread {:.1f} % over these "
-      "grids; "
-      "largest difference {:.2f} %). What it leaves out (the truncation of the axisymmetric term and the O(eps / a) "
-      "corrections) is at most {:.2f} % at eps = 1.5 dr, where the potential is {:.0f} x weaker and the spread is "
-      "{:.2f} %. "
-      "This is the pinning behind rung 1's and rung 4's pressure errors with eps = dr, and behind the thread that did "
-      "not grow at eps = dr in rung 3 (dyn-rayleigh-plateau); it is why the solver's default interface width is eps = "
-      "{} "
-      "dr.",
+      "The prediction, which has no free parameter, follows the measured error at eps = dr (spread {:.1f} % over "
+      "these grids; largest difference {:.2f} %). What it leaves out (the truncation of the axisymmetric term and "
+      "the O(eps / a) corrections) is at most {:.2f} % at eps = 1.5 dr, where the potential is {:.0f} x weaker and "
+      "the spread is {:.2f} %. This is the pinning behind rung 1's and rung 4's pressure errors with eps = dr, and "
+      "behind the thread that did not grow at eps = dr in rung 3 (dyn-rayleigh-plateau); it is why the solver's "
+      "default interface width is eps = {} dr.",
       spread(meas[0]), resid1, resid15, l1.half_amplitude / l15.half_amplitude, spread(meas[1]), GridParams{}.cahn));
 
   double window = 0.0;  // the prediction's own uncertainty: half its change from a window of 8 to 16 eps
   for (const auto& r : runs[0]) window = std::max(window, 50 * r.window_spread);
   const double tol =
-      resid15 * 1.5 * 1.5 + window;  // the unexplained part at 1.5 dr, scaled by (dr / eps)^2 to eps = dr
+      resid15 * widths[1] * widths[1] + window;  // the unexplained part at 1.5 dr, scaled by (dr / eps)^2 to eps = dr
   ctx.check_true(
       "the lattice potential predicts the thread's pressure error at eps = dr",
       fmt::format("every grid within {:.2f} %", tol), fmt::format("largest difference {:.2f} %", resid1), resid1 <= tol,

@@ -105,14 +105,12 @@ void resolved_interface(SceneContext& ctx, double t_end) {
                   "gamma / gamma_Lamb: " + damping_reason());
   ctx.we_got(fmt::format(
       "With eps = 2 dr on n = {} / {} / {}: omega / omega_Rayleigh {:.4f} / {:.4f} / {:.4f} (ratio of differences "
-      "{:.2f}, "
-      "observed order {:.2f}, Richardson {:.4f}); gamma / gamma_Lamb {:.2f} / {:.2f} / {:.2f}; volume {:.2f} / {:.2f} "
-      "/ "
-      "{:.2f} %. With eps = 2 dr the frequency converges to "
-      "Rayleigh's and the damping falls toward Lamb's rate under refinement; what remains at the default step is "
-      "mostly the interfacial drag of the linearized double well (probed outside the report on n = 64: 1.51 x at cfl "
-      "0.25, 1.33 x at 0.125, and 1.15 x with the double well fully linearized, s = f'', a scheme that is not robust: "
-      "with it the CLI's 16 x 11 test bridge ruptured within its first 20 steps).",
+      "{:.2f}, observed order {:.2f}, Richardson {:.4f}); gamma / gamma_Lamb {:.2f} / {:.2f} / {:.2f}; volume {:.2f} "
+      "/ {:.2f} / {:.2f} %. With eps = 2 dr the frequency converges to Rayleigh's and the damping falls toward "
+      "Lamb's rate under refinement; what remains at the default step is mostly the interfacial drag of the "
+      "linearized double well (probed outside the report on n = 64: 1.51 x at cfl 0.25, 1.33 x at 0.125, and 1.15 x "
+      "with the double well fully linearized, s = f'', a scheme that is not robust: with it the CLI's 16 x 11 test "
+      "bridge ruptured within its first 20 steps).",
       n[0], n[1], n[2], rw[0], rw[1], rw[2], c.q, c.order, c.limit, rg[0], rg[1], rg[2], rd[0], rd[1], rd[2]));
 }
 
@@ -171,12 +169,10 @@ void run(SceneContext& ctx) {
   const double order = std::log2((s1.fit.gamma - s2.fit.gamma) / (s2.fit.gamma - s3.fit.gamma));
   ctx.thesis_states(
       fmt::format("Issue 6, ladder rung 2: the n = 2 mode of a drop oscillates at Rayleigh's frequency omega^2 = 24 "
-                  "sigma / (a^3 (3 rho_l + "
-                  "2 rho_g)) (Lamb 1932, s. 275) = {:.4f} v/R here (period {:.4f} R/v) and decays at Lamb's rate 5 nu "
-                  "/ a^2 = {:.4f} v/R. "
-                  "Case: a = 0.35 R, d0 = 0.1, Ca = 0.01, We = 1 (Oh = 0.01), air/water ratios, l_d = 0.002, eps = {} "
-                  "dr (the default), t to 1.0 R/v "
-                  "(2.2 periods); the fit is c + exp(-gamma t) (A cos omega t + B sin omega t) over the whole run.",
+                  "sigma / (a^3 (3 rho_l + 2 rho_g)) (Lamb 1932, s. 275) = {:.4f} v/R here (period {:.4f} R/v) and "
+                  "decays at Lamb's rate 5 nu / a^2 = {:.4f} v/R. Case: a = 0.35 R, d0 = 0.1, Ca = 0.01, We = 1 (Oh "
+                  "= 0.01), air/water ratios, l_d = 0.002, eps = {} dr (the default), t to 1.0 R/v (2.2 periods); "
+                  "the fit is c + exp(-gamma t) (A cos omega t + B sin omega t) over the whole run.",
                   w, 2 * pi / w, g, GridParams{}.cahn));
   std::string rows;
   for (const OscRun* r : all)
@@ -184,32 +180,27 @@ void run(SceneContext& ctx) {
                         pc(r->fit.omega / w - 1), r->fit.gamma / g, pc(r->drift), r->steps, r->wall);
   ctx.we_got(rows);
   ctx.we_got(fmt::format(
-      "At the solver's default time step (cfl = 0.25) the damping is {:.2f} x Lamb's rate on n = 32. The Cahn-Hilliard "
-      "step linearizes the double well only where it is convex (s = max(f'', 0) in s (phi' - phi) / eps^2). The "
-      "constant "
-      "s = 2 used before acted as an interfacial drag of order s sigma dt / (We rho a eps^2), which at fixed cfl grows "
-      "under refinement (dt ~ h^1.5, eps ~ h): it gave 6.6 x on n = 32 (with eps = dr). The damping falls "
-      "at first order with the time step (observed order {:.2f} from cfl {} / {} / {} on n = 24), and its "
-      "extrapolation "
-      "to dt -> 0 is {:.2f} x Lamb's rate: below it, for reasons not found yet. (Probed outside the repository on n = "
-      "24, "
-      "cfl = 0.25, with the double well fully linearized, s = f'', which leaves no drag: 0.16 x with the force "
-      "mu_c grad phi and 0.16 x with its potential form -phi grad mu_c, so the force's discretization is not the "
-      "cause. The same copy "
-      "damped at 0.16 / 0.43 / 0.55 x Lamb's rate at Oh = 0.01 / 0.03 / 0.1: the viscous dissipation itself is too "
-      "small. For the potential flow of the drop the one-fluid viscous force lives only in the viscosity jump across "
-      "the diffuse interface, which two or three cells resolve poorly; that is the suspect.) "
-      "The frequency extrapolated to dt -> 0 is {} off Rayleigh's on n = 24, and {} on n = 32 at the default step: "
-      "{:.2f} and {:.2f} times eps / a. The error is first order in eps / a (so is the eps = 2 dr series below, which "
-      "converges to Rayleigh's), and larger than the half of the Laplace-pressure error that the tolerance allows: the "
-      "interface is thick for this drop (a = {:.1f} eps on n = 32). With eps = dr the frequency was 5.7 % low on n = "
-      "32 "
-      "(the report at commit 85144f9), where the lattice potential (dyn-interface-pinning) made its own error. The "
-      "sharp volume changes by {} over the run on n = 32, held by the volume constraint, "
-      "which puts back {} of the liquid (mobility l_d^2 / Ca = 4e-4 at this Ca: the Cahn-Hilliard step dissolves the "
-      "drop "
-      "slowly into the gas). Without the constraint the drop shrank by 1.0 % and omega ~ a^(-3/2) rose by 0.5 % (12.94 "
-      "on n = 32 in the report at commit 8d81d20): that shrinkage had hidden part of the frequency error.",
+      "At the solver's default time step (cfl = 0.25) the damping is {:.2f} x Lamb's rate on n = 32. The "
+      "Cahn-Hilliard step linearizes the double well only where it is convex (s = max(f'', 0) in s (phi' - phi) / "
+      "eps^2). The constant s = 2 used before acted as an interfacial drag of order s sigma dt / (We rho a eps^2), "
+      "which at fixed cfl grows under refinement (dt ~ h^1.5, eps ~ h): it gave 6.6 x on n = 32 (with eps = dr). The "
+      "damping falls at first order with the time step (observed order {:.2f} from cfl {} / {} / {} on n = 24), and "
+      "its extrapolation to dt -> 0 is {:.2f} x Lamb's rate: below it, for reasons not found yet. (Probed outside "
+      "the repository on n = 24, cfl = 0.25, with the double well fully linearized, s = f'', which leaves no drag: "
+      "0.16 x with the force mu_c grad phi and 0.16 x with its potential form -phi grad mu_c, so the force's "
+      "discretization is not the cause. The same copy damped at 0.16 / 0.43 / 0.55 x Lamb's rate at Oh = 0.01 / 0.03 "
+      "/ 0.1: the viscous dissipation itself is too small. For the potential flow of the drop the one-fluid viscous "
+      "force lives only in the viscosity jump across the diffuse interface, which two or three cells resolve poorly; "
+      "that is the suspect.) The frequency extrapolated to dt -> 0 is {} off Rayleigh's on n = 24, and {} on n = 32 "
+      "at the default step: {:.2f} and {:.2f} times eps / a. The error is first order in eps / a (so is the eps = 2 "
+      "dr series below, which converges to Rayleigh's), and larger than the half of the Laplace-pressure error that "
+      "the tolerance allows: the interface is thick for this drop (a = {:.1f} eps on n = 32). With eps = dr the "
+      "frequency was 5.7 % low on n = 32 (the report at commit 85144f9), where the lattice potential "
+      "(dyn-interface-pinning) made its own error. The sharp volume changes by {} over the run on n = 32, held by "
+      "the volume constraint, which puts back {} of the liquid (mobility l_d^2 / Ca = 4e-4 at this Ca: the "
+      "Cahn-Hilliard step dissolves the drop slowly into the gas). Without the constraint the drop shrank by 1.0 % "
+      "and omega ~ a^(-3/2) rose by 0.5 % (12.94 on n = 32 in the report at commit 8d81d20): that shrinkage had "
+      "hidden part of the frequency error.",
       grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].fit.omega / w - 1),
       (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), 1.0 / eps_a(32), pc(grids[1].drift),
       pc(grids[1].put_back)));
@@ -217,8 +208,8 @@ void run(SceneContext& ctx) {
   // at eps = dr (dr = R / n): not loosened when the default width became 1.5 dr
   const double tol32 = 1.0 / (2 * 32 * kRadius) + kAmplitude * kAmplitude, tol24 = 1.0 / (2 * 24 * kRadius) + kAmplitude * kAmplitude;
   const std::string why_w =
-      "omega ~ sigma^(1/2): half the O(eps / a) diffuse-interface error of the capillary pressure (eps = dr, "
-      "kept at the default 1.5 dr), plus the O(d0^2) finite-amplitude shift";
+      "omega ~ sigma^(1/2): half the O(eps / a) diffuse-interface error of the capillary pressure (eps = dr, kept at "
+      "the default 1.5 dr), plus the O(d0^2) finite-amplitude shift";
   ctx.check_close("frequency, n = 32, cfl = 0.25 (default)", w, grids[1].fit.omega, {0.0, tol32}, why_w);
   ctx.check_close("frequency, n = 24, extrapolated to dt -> 0", w, w0, {0.0, tol24}, why_w);
   const double tol_g = damping_tolerance();

@@ -137,10 +137,11 @@ void run(SceneContext& ctx) {
   ctx.figure(growth);
 
   ctx.thesis_states(fmt::format(
-      "Issue 6, ladder rung 3: a liquid thread r = a (1 + d sin(k z)) is unstable for k a < 1; from rest the mode grows as "
-      "cosh(s t) with Rayleigh's inviscid rate (with the gas, {:.4f} v/R at k a = 0.7) or, for the viscous liquid, the root of "
-      "Chandrasekhar's exact dispersion relation ({:.4f} v/R). Case: a = 0.2 R, d0 = 0.02, half a wavelength between two mirror "
-      "planes, r_out = 3 a, Ca = 0.01, We = 1 (Oh = Ca / sqrt(We a) = 0.022), air/water ratios, l_d = 0.002, dz = dr.",
+      "Issue 6, ladder rung 3: a liquid thread r = a (1 + d sin(k z)) is unstable for k a < 1; from rest the mode "
+      "grows as cosh(s t) with Rayleigh's inviscid rate (with the gas, {:.4f} v/R at k a = 0.7) or, for the viscous "
+      "liquid, the root of Chandrasekhar's exact dispersion relation ({:.4f} v/R). Case: a = 0.2 R, d0 = 0.02, half "
+      "a wavelength between two mirror planes, r_out = 3 a, Ca = 0.01, We = 1 (Oh = Ca / sqrt(We a) = 0.022), "
+      "air/water ratios, l_d = 0.002, dz = dr.",
       inviscid_rate(0.7), viscous_rate(0.7)));
   std::string rows;
   for (const auto& r : runs)
@@ -151,18 +152,14 @@ void run(SceneContext& ctx) {
   const ThreadRun &def = runs[0], &pinned = runs[1];
   const double pinned_peak = *std::max_element(pinned.amp.begin(), pinned.amp.end()) / pinned.amp.front();
   ctx.we_got(fmt::format(
-      "With eps = dr the thread does not break up at nr = 24 (8 cells across a): its amplitude peaks at {:.2f} d0 and "
-      "ends at "
-      "{:.2f} d0 (amplitude.png), as if the mode were stable. The driving pressure difference 2 d0 (1 - (k a)^2) sigma "
-      "/ a = "
-      "{:.2f} sigma/R is smaller than the lattice potential's pressure error at eps = dr (dyn-interface-pinning: up to "
-      "2 pi A a / dr = {:.2f} sigma/R here), so the grid pins the interface. At the default eps = {} dr the thread "
-      "grows "
-      "({}), and with eps = 2 dr too. The log slope between 1.5 and 5 d0 is lower than the fit from rest because from "
-      "rest "
-      "the decaying mode is still present early on (cosh, not exp).",
+      "With eps = dr the thread does not break up at nr = 24 (8 cells across a): its amplitude peaks at {:.2f} d0 "
+      "and ends at {:.2f} d0 (amplitude.png), as if the mode were stable. The driving pressure difference 2 d0 (1 - "
+      "(k a)^2) sigma / a = {:.2f} sigma/R is smaller than the lattice potential's pressure error at eps = dr "
+      "(dyn-interface-pinning: up to 2 pi A a / dr = {:.2f} sigma/R here), so the grid pins the interface. At the "
+      "default eps = {} dr the thread grows ({}), and with eps = 2 dr too. The log slope between 1.5 and 5 d0 is "
+      "lower than the fit from rest because from rest the decaying mode is still present early on (cosh, not exp).",
       pinned_peak, pinned.amp.back() / pinned.amp.front(), 2 * kAmplitude * (1 - 0.49) / kRadius,
-      2 * pi * lattice_potential(1.0).half_amplitude * 8.0 / kRadius, w0,
+      2 * pi * lattice_potential(1.0).half_amplitude * (pinned.nr / 3.0) / kRadius, w0,  // a / dr = nr / 3
       def.grew ? pc(def.rate_rest / viscous_rate(def.ka) - 1) + " against Chandrasekhar"
                : std::string("it did not grow")));
 
@@ -170,10 +167,11 @@ void run(SceneContext& ctx) {
                           "plus the O(d^2) nonlinear part at the end of the fit window (d = 5 d0 = 0.1)";
   const ThreadRun& broke = runs[2];
   ctx.we_got(fmt::format(
-      "Pinch-off (k a = 0.7, nr = 24, eps = 2 dr): DynamicBridge::ruptured() first holds at t = {:.3f} R/v, the neck then at "
-      "z = {:.3f} R, off the mirror plane z = {:.3f} where the linear neck sits: the thread breaks on both sides of a satellite "
-      "drop on that plane. Linear growth alone would take d0 cosh(s t) to 1 at t = {:.3f}. ruptured() looks for liquid-gas-liquid "
-      "up the axis with the column mirrored at symmetry planes, so a break on a mirror plane counts as well.",
+      "Pinch-off (k a = 0.7, nr = 24, eps = 2 dr): DynamicBridge::ruptured() first holds at t = {:.3f} R/v, the neck "
+      "then at z = {:.3f} R, off the mirror plane z = {:.3f} where the linear neck sits: the thread breaks on both "
+      "sides of a satellite drop on that plane. Linear growth alone would take d0 cosh(s t) to 1 at t = {:.3f}. "
+      "ruptured() looks for liquid-gas-liquid up the axis with the column mirrored at symmetry planes, so a break on "
+      "a mirror plane counts as well.",
       broke.rupture_time, broke.rupture_z, -pi * kRadius / (2 * 0.7), linear_breakup_time(0.7)));
   ctx.check_true("the thread pinches off, k a = 0.7, nr = 24, eps = 2 dr", "ruptured() before twice the linear break-up time",
                  std::isnan(broke.rupture_time) ? std::string("no") : fmt::format("t = {:.3f} (linear {:.3f})", broke.rupture_time, linear_breakup_time(0.7)),

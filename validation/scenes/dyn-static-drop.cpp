@@ -149,8 +149,8 @@ void run(SceneContext& ctx) {
   ctx.thesis_states(fmt::format(
       "Issue 6, ladder rung 1 (the thesis itself has no such test: its FLUENT VOF model was not verified this way): "
       "a static drop must hold the Laplace pressure jump 2 sigma / a, and its spurious currents must be reported "
-      "against the grid. Case: a half drop a = 0.35 R on a mirror plane in a unit box (r_out = R, gap = R), "
-      "Ca = 1, We = 100, air/water property ratios, walls still, eps = {} dr (the default), run to t = 0.25 R/v.",
+      "against the grid. Case: a half drop a = 0.35 R on a mirror plane in a unit box (r_out = R, gap = R), Ca = 1, "
+      "We = 100, air/water property ratios, walls still, eps = {} dr (the default), run to t = 0.25 R/v.",
       GridParams{}.cahn));
   const DropRun &d48 = runs[0][3], &s48 = runs[1][3], &s24 = runs[1][1], &d24 = runs[0][1];
   std::string rows;
@@ -163,36 +163,31 @@ void run(SceneContext& ctx) {
   ctx.we_got(fmt::format("The default diffusion length is l_d = {} R. ", ld_default) +
              "Laplace error, sharp-volume drift and max |u| at t = 0.25: " + rows);
   ctx.we_got(fmt::format(
-      "With the default diffusion length the Cahn-Hilliard step dissolves the drop into the gas (the shrinkage of small "
-      "drops, Yue, Zhou & Feng 2007) at a steady rate: the volume constraint puts back {} of the liquid in 0.25 R/v at "
-      "n = 48 (volume.png), and the sharp volume changes by {}. Without the constraint that liquid is lost, the mean "
-      "pressure rises with 2/a of the shrinking drop and partly cancels the real error against the initial radius "
-      "(report at commit 8d81d20: -1.2 % volume at n = 48). Now the error is {} against the initial radius and {} "
-      "against the current one.",
+      "With the default diffusion length the Cahn-Hilliard step dissolves the drop into the gas (the shrinkage of "
+      "small drops, Yue, Zhou & Feng 2007) at a steady rate: the volume constraint puts back {} of the liquid in "
+      "0.25 R/v at n = 48 (volume.png), and the sharp volume changes by {}. Without the constraint that liquid is "
+      "lost, the mean pressure rises with 2/a of the shrinking drop and partly cancels the real error against the "
+      "initial radius (report at commit 8d81d20: -1.2 % volume at n = 48). Now the error is {} against the initial "
+      "radius and {} against the current one.",
       pc(d48.put_back), pc(d48.drift), pc(d48.error_nominal), pc(d48.error_current)));
   ctx.we_got(fmt::format(
-      "With l_d = 0.002 the volume holds ({} at n = 48); the pressure error is {} at n = 48 ({} at n = 16). At n = 32 "
-      "it is "
-      "{} / {} / {} / {} for eps / dr = 1 / 1.5 / 2 / 3: at eps = dr the lattice potential of the under-resolved "
-      "profile "
-      "(dyn-interface-pinning) adds an error that depends on where the interface sits in its cell and grows with a / "
-      "dr, "
-      "and with this small mobility the initial tanh profile hardly relaxes toward the discrete equilibrium; at the "
-      "larger "
-      "widths a positive part grows with eps / a. With the default l_d the pressure error is {} at n = 48; the "
-      "Cahn-Hilliard step's loss of volume is put back by the constraint.",
+      "With l_d = 0.002 the volume holds ({} at n = 48); the pressure error is {} at n = 48 ({} at n = 16). At n = "
+      "32 it is {} / {} / {} / {} for eps / dr = 1 / 1.5 / 2 / 3: at eps = dr the lattice potential of the "
+      "under-resolved profile (dyn-interface-pinning) adds an error that depends on where the interface sits in its "
+      "cell and grows with a / dr, and with this small mobility the initial tanh profile hardly relaxes toward the "
+      "discrete equilibrium; at the larger widths a positive part grows with eps / a. With the default l_d the "
+      "pressure error is {} at n = 48; the Cahn-Hilliard step's loss of volume is put back by the constraint.",
       pc(s48.drift), pc(s48.error_current), pc(runs[1][0].error_current), pc(wide[0].error_current),
       pc(wide[1].error_current), pc(wide[2].error_current), pc(wide[3].error_current), pc(d48.error_current)));
   ctx.we_got(fmt::format("Spurious currents (capillary number Ca_s = mu |u| / sigma = Ca max |u|): {:.1e} (default l_d) and {:.1e} "
-                         "(l_d 0.002) at n = 48; larger where the profile is not relaxed, and at eps / dr = 3 {:.1e}. "
-                         "Run time of the sweep at n = 48: {:.1f} s and {:.1f} s ({} steps).",
+                         "(l_d 0.002) at n = 48; larger where the profile is not relaxed, and at eps / dr = 3 "
+                         "{:.1e}. Run time of the sweep at n = 48: {:.1f} s and {:.1f} s ({} steps).",
                          d48.max_speed, s48.max_speed, wide[3].max_speed, d48.wall, s48.wall, d48.steps));
 
   const double eps_a48 = 1.0 / (48 * kRadius);  // at eps = dr: not loosened when the default width became 1.5 dr
   const std::string why = fmt::format(
-      "the diffuse interface shifts the jump by O(eps / a) = {:.3f} at n = 48 (Yue et al. 2007; "
-      "eps = dr, kept at the default 1.5 dr); compared with the radius of the current sharp "
-      "volume",
+      "the diffuse interface shifts the jump by O(eps / a) = {:.3f} at n = 48 (Yue et al. 2007; eps = dr, kept at "
+      "the default 1.5 dr); compared with the radius of the current sharp volume",
       eps_a48);
   ctx.check_close("Laplace jump, default l_d, n = 48", d48.laplace_current, d48.pressure, {0.0, eps_a48}, why);
   ctx.check_close("Laplace jump, l_d = 0.002, n = 48", s48.laplace_current, s48.pressure, {0.0, eps_a48}, why);

@@ -64,10 +64,10 @@ Meniscus meniscus(const Case& k, double volume) {
   return {eq.pressure + k.bond * (neck_z + 0.2), *it, neck_z};
 }
 
-// The pressure of the exact meniscus whose neck has radius `neck` (V = 0.1 and 0.101, linear in
-// between): what the model's pressure should be for the neck it has.
-double pressure_for_neck(const Case& k, double neck) {
-  const Meniscus a = meniscus(k, 0.1), b = meniscus(k, 0.101);
+// The pressure of the exact meniscus whose neck has radius `neck` (linear between `a`, the meniscus
+// of V = 0.1, and that of V = 0.101): what the model's pressure should be for the neck it has.
+double pressure_for_neck(const Case& k, const Meniscus& a, double neck) {
+  const Meniscus b = meniscus(k, 0.101);
   return a.pressure + (b.pressure - a.pressure) * (neck - a.neck) / (b.neck - a.neck);
 }
 
@@ -92,8 +92,8 @@ std::string profile_resolution(SceneContext& ctx) {
   ctx.write_csv("dyn-static-bridge-resolution.csv", {{"eps / dr (-)", cahns}, {"P on 54 columns (-)", p_cahn},
                                                     {"columns (-)", {36.0, 54.0, 81.0}}, {"P with eps = 2 dr (-)", p2}});
   return fmt::format("Interface resolution, theta 30/30 (Young-Laplace P {:.4f}): on 54 x 36 cells P = {} with eps = {} dr; "
-                     "with eps = 2 dr on 36 / 54 / 81 columns P = {} (ratio of differences {:.2f}, observed order {:.2f}, "
-                     "Richardson P = {:.4f}, GCI {:.1f} %). ",
+                     "with eps = 2 dr on 36 / 54 / 81 columns P = {} (ratio of differences {:.2f}, observed order "
+                     "{:.2f}, Richardson P = {:.4f}, GCI {:.1f} %). ",
                      p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
                      fmt::format("{:.4f}", fmt::join(p2, " / ")), c.q, c.order, c.limit, 100.0 * c.gci);
 }
@@ -134,14 +134,14 @@ void run(SceneContext& ctx) {
     // default width became 1.5 dr.
     ctx.check_close(
         "pressure at the neck, " + name + ", finest grid", p_neck, last.pressure, wp::core::Tolerance{0.0, 0.03},
-        "O(eps / neck) diffuse-interface error: half of eps / neck = 0.065 at eps = dr on the finest default "
-        "grid (not loosened for the default 1.5 dr)");
+        "O(eps / neck) diffuse-interface error: half of eps / neck = 0.065 at eps = dr on the finest default grid "
+        "(not loosened for the default 1.5 dr)");
     ctx.check_close("neck radius, " + name + ", finest grid", neck, last.neck, wp::core::Tolerance{0.0, 0.03},
                     "as for the pressure");
     if (k.ti != k.tj || k.bond != 0.0)
       ctx.check_close("neck position z, " + name, neck_z, last.neck_z, wp::core::Tolerance{0.8 / grids.back(), 0.0},
                       "one radial cell: the neck is located at a cell centre on the axis");
-    const double p_own = pressure_for_neck(k, last.neck);
+    const double p_own = pressure_for_neck(k, exact, last.neck);
     own_neck.push_back(last.pressure / p_own - 1.0);
     got += fmt::format(
         "{}: Young-Laplace P at the neck {:.4f}, neck {:.4f} at z = {:+.4f}; finest grid {:.4f}, {:.4f} at z = "
@@ -156,21 +156,16 @@ void run(SceneContext& ctx) {
   const auto [amp_lo, amp_hi] = std::minmax_element(amplification.begin(), amplification.end());
   got += fmt::format(
       "Finding: the neck is right on every grid; the pressure at the default eps = {} dr is low on the finest grid, "
-      "and "
-      "its error grows as the grid is refined at a fixed eps / dr (the errors above). It is not the neck's: against "
-      "the "
-      "exact meniscus that has the model's own neck, the pressure is still {} to {} off. At the neck P = 1 / r_neck + "
-      "kappa_meridian is the difference of two curvatures, each {:.1f} to {:.1f} times P in size (summed), so a "
-      "relative "
-      "error in the capillary pressure of the two is amplified that much; the drop and the thread at this width are "
-      "1-4 % low (dyn-static-drop, dyn-interface-pinning). With eps = dr the pressure was 2-12 % low and erratic, from "
-      "the "
-      "lattice potential (dyn-interface-pinning). With eps = 2 dr the sequence converges, but its Richardson limit "
-      "lies "
-      "below Young-Laplace, beyond its GCI: the sharp-interface limit of the diffuse model is not quite the exact "
-      "meniscus. A suspect, not shown: at 20-40 deg the liquid wedge between the meniscus and the sphere is thinner "
-      "than "
-      "the diffuse interface for some 7 eps from the contact line. ",
+      "and its error grows as the grid is refined at a fixed eps / dr (the errors above). It is not the neck's: "
+      "against the exact meniscus that has the model's own neck, the pressure is still {} to {} off. At the neck P = "
+      "1 / r_neck + kappa_meridian is the difference of two curvatures, each {:.1f} to {:.1f} times P in size "
+      "(summed), so a relative error in the capillary pressure of the two is amplified that much; the drop and the "
+      "thread at this width are 1-4 % low (dyn-static-drop, dyn-interface-pinning). With eps = dr the pressure was "
+      "2-12 % low and erratic, from the lattice potential (dyn-interface-pinning). With eps = 2 dr the sequence "
+      "converges, but its Richardson limit lies below Young-Laplace, beyond its GCI: the sharp-interface limit of "
+      "the diffuse model is not quite the exact meniscus. A suspect, not shown: at 20-40 deg the liquid wedge "
+      "between the meniscus and the sphere is thinner than the diffuse interface for some 7 eps from the contact "
+      "line. ",
       GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);

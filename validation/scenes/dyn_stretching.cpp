@@ -65,8 +65,8 @@ void slow_stretching(SceneContext& ctx) {
     }
     ctx.check_true("sharp liquid volume drift below 0.5 % up to rupture, " + name, "< 0.005",
                    fmt::format("{:.4f}", fmt::join(drift, " / ")), *std::max_element(drift.begin(), drift.end()) < 0.005,
-                   "issue 6 acceptance; held by the volume constraint, which put back the liquid the Cahn-Hilliard step "
-                   "moved out of phi > 0 (listed on this page)");
+                   "issue 6 acceptance; held by the volume constraint, which put back the liquid the Cahn-Hilliard "
+                   "step moved out of phi > 0 (listed on this page)");
     got += fmt::format("{}: quasi-static S* {:.4f}, TF_i {:.3f}; NS on {} x {} cells: S* {} and TF_i {} at Ca = {}; sharp "
                        "volume drift {}, with the volume constraint putting back {} of the liquid. ",
                        name, qs.rupture_distance, qs.transfer_fraction, nr, 2 * nr / 3, f3_list(s),
@@ -76,9 +76,9 @@ void slow_stretching(SceneContext& ctx) {
   got +=
       "Finding: for unequal angles the split at the Young-Laplace fold's neck (TF_i 0.875 for 30/50) is not the "
       "low-Ca limit. Past the fold no equilibrium is left and the bridge collapses on its own capillary time at any "
-      "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (the values above). "
-      "The thesis's FLUENT runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). With eps tied to dr, S* "
-      "grows under refinement (dyn-grid-study), so an agreement in S* on 32 x 21 cells owes part to the grid. ";
+      "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (the values "
+      "above). The thesis's FLUENT runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). With eps tied to "
+      "dr, S* grows under refinement (dyn-grid-study), so an agreement in S* on 32 x 21 cells owes part to the grid. ";
   got += "Finding: the contact lines move only by Cahn-Hilliard diffusion (no slip on the spheres), with the mobility "
          "M = l_d^2 / Ca of a fixed diffusion length. At low Ca that mobility is large, which brings S* to the "
          "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
@@ -121,8 +121,9 @@ GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s
 
 std::string describe(const GridSeries& g) {
   return fmt::format("on {:.0f} / {:.0f} / {:.0f} cells: S* = {:.4f} / {:.4f} / {:.4f}, sharp-volume drift {:.1e} / {:.1e} / "
-                     "{:.1e} (liquid put back by the volume constraint {:.3f} / {:.3f} / {:.3f}); ratio of successive differences {:.2f}, observed order {:.2f}{}; wall time {:.1f} / {:.1f} / "
-                     "{:.1f} s for {:.0f} / {:.0f} / {:.0f} steps",
+                     "{:.1e} (liquid put back by the volume constraint {:.3f} / {:.3f} / {:.3f}); ratio of "
+                     "successive differences {:.2f}, observed order {:.2f}{}; wall time {:.1f} / {:.1f} / {:.1f} s "
+                     "for {:.0f} / {:.0f} / {:.0f} steps",
                      g.cells[0], g.cells[1], g.cells[2], g.s[0], g.s[1], g.s[2], g.drift[0], g.drift[1], g.drift[2], g.put_back[0],
                      g.put_back[1], g.put_back[2], g.conv.q,
                      g.conv.order,
@@ -172,8 +173,8 @@ void grid_study(SceneContext& ctx) {
                  fixed.conv.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
   ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.conv.order,
                  fixed.conv.order >= 1.0 && fixed.conv.order <= 2.0,
-                 "the scheme's formal orders: second order in space (first at limited extrema), first order in time with "
-                 "dt ~ h^1.5 (capillary limit), so the observed order of S* lies between 1 and 2");
+                 "the scheme's formal orders: second order in space (first at limited extrema), first order in time "
+                 "with dt ~ h^1.5 (capillary limit), so the observed order of S* lies between 1 and 2");
   ctx.check_true("S* converges as " + tied + " falls with the grid (sharp-interface limit)", "> 1", sharp.conv.q,
                  sharp.conv.monotone, "the model's own limit: without it S* depends on the interface width");
   const double medium_secs = sharp.secs[2];
@@ -186,9 +187,9 @@ void grid_study(SceneContext& ctx) {
                   qs.rupture_distance, eps, describe(fixed), tied, describe(sharp), tied, describe(sharp_constant)));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
-      "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w (the "
-      "values above). {} With eps = dr (the default before the lattice potential, dyn-interface-pinning, made it "
-      "1.5 dr) its S* rose by about the same step at each refinement: 0.6736 / 0.6809 / 0.6882 on 32 / 48 / 72 "
+      "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w "
+      "(the values above). {} With eps = dr (the default before the lattice potential, dyn-interface-pinning, made "
+      "it 1.5 dr) its S* rose by about the same step at each refinement: 0.6736 / 0.6809 / 0.6882 on 32 / 48 / 72 "
       "columns and 0.6972 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 "
       "--ca 0.01 --grid 108 --mobility-weight constant --interface-cells 1`), as a growth in log(1 / eps) would (the "
       "moving contact line's classic dependence on its cut-off length; a reading, not established here).",
@@ -202,30 +203,28 @@ void grid_study(SceneContext& ctx) {
       "Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
       "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
       "limit does not come: with eps tied to dr, S* grows as the grid is refined (at eps = dr and at 1.5 dr). The "
-      "degenerate mobility lets "
-      "liquid diffuse only inside the interface layer, so the diffusion that thins the neck shrinks with eps and "
-      "the bridge holds on longer. Scaling M with 1 / eps is not enough (probed outside the report without the "
-      "volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). The liquid that the "
-      "Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a property of the model at a "
-      "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
-      "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
-      "above). The constraint holds the sharp volume but does not give the sharp-interface limit either.");
+      "degenerate mobility lets liquid diffuse only inside the interface layer, so the diffusion that thins the "
+      "neck shrinks with eps and the bridge holds on longer. Scaling M with 1 / eps is not enough (probed outside "
+      "the report without the volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). "
+      "The liquid that the Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a "
+      "property of the model at a given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the "
+      "interface (phi about -0.97 where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls "
+      "with eps (the amounts put back above). The constraint holds the sharp volume but does not give the "
+      "sharp-interface limit either.");
   ctx.we_got(
-      "Finding (probed at eps = dr, the default before): the neck's pinch-off is driven by Cahn-Hilliard "
-      "diffusion, not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R gives 0.7472 / "
-      "0.7876 on 32 x 21 / 48 x 32 "
-      "against 0.7442 / 0.7818 without slip (probed with `wetparticles bridge-dynamic --volume 0.1 "
-      "--contact-angles-deg 30 --ca 0.01 --grid 32 --slip-length 0.3 --interface-cells 1`); with l_d = 0.01 and l_s = "
-      "0.3, S* = 1.319 "
-      "on 32 x 21 (the 48 x 32 run blew up). Also probed outside the report at Ca = 0.01, without the volume "
-      "constraint (the code was not kept): a mobility cut to 1 % farther "
-      "than l_d from the walls raises S* from 0.730 to 0.955 on 32 x 21 (0.771 to 1.06 on 48 x 32); a mobility "
-      "weight truncated at |phi| = 0.95 gives 0.935 on 48 x 32 (drift 1.5 %); a conservative Allen-Cahn "
-      "interface (no chemical-potential diffusion, sharpening flux of speed 5 v) keeps the sharp volume within "
-      "1 % but had not ruptured at S = 1.2 on 32 x 21, where it blew up at the contact line. A flux-corrected "
-      "Cahn-Hilliard (the same sharpening added) halves the drift (5.5 to 3.0 %) and raises S* 4 %. Every "
-      "cut in the diffusion ruptures later, and so does every refinement of the tied width (the grid trend above); "
-      "the wall-localized mobility loses as much liquid as the default (5.9 %), over its longer run.");
+      "Finding (probed at eps = dr, the default before): the neck's pinch-off is driven by Cahn-Hilliard diffusion, "
+      "not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R gives 0.7472 / 0.7876 on "
+      "32 x 21 / 48 x 32 against 0.7442 / 0.7818 without slip (probed with `wetparticles bridge-dynamic --volume "
+      "0.1 --contact-angles-deg 30 --ca 0.01 --grid 32 --slip-length 0.3 --interface-cells 1`); with l_d = 0.01 and "
+      "l_s = 0.3, S* = 1.319 on 32 x 21 (the 48 x 32 run blew up). Also probed outside the report at Ca = 0.01, "
+      "without the volume constraint (the code was not kept): a mobility cut to 1 % farther than l_d from the walls "
+      "raises S* from 0.730 to 0.955 on 32 x 21 (0.771 to 1.06 on 48 x 32); a mobility weight truncated at |phi| = "
+      "0.95 gives 0.935 on 48 x 32 (drift 1.5 %); a conservative Allen-Cahn interface (no chemical-potential "
+      "diffusion, sharpening flux of speed 5 v) keeps the sharp volume within 1 % but had not ruptured at S = 1.2 "
+      "on 32 x 21, where it blew up at the contact line. A flux-corrected Cahn-Hilliard (the same sharpening added) "
+      "halves the drift (5.5 to 3.0 %) and raises S* 4 %. Every cut in the diffusion ruptures later, and so does "
+      "every refinement of the tied width (the grid trend above); the wall-localized mobility loses as much liquid "
+      "as the default (5.9 %), over its longer run.");
 }
 
 // The contact lines move by Cahn-Hilliard diffusion: S* and the sharp-volume budget (the liquid
@@ -275,17 +274,19 @@ void contact_line_mobility(SceneContext& ctx) {
   ctx.thesis_states("The thesis's FLUENT runs move the contact line by the numerical slip of the VOF scheme on a no-slip wall, "
                     "with a static contact angle (4.5.1).");
   ctx.we_got(got + fmt::format("Quasi-static S* {:.4f}. The diffusion length trades contact-line mobility against the "
-                               "liquid that the Cahn-Hilliard step keeps inside phi > 0, and the volume constraint puts "
-                               "back the rest (the largest sharp-volume drift of these runs: {:.1e}). The weight w = (1 - phi_P^2)"
-                               "(1 - phi_N^2) lets a halo of dissolved liquid spread into the gas beside the interface (phi "
-                               "about -0.97, the liquid's equilibrium bulk shift), and the halo grows as Ca falls (M = l_d^2 / "
-                               "Ca): w^2 stops most of it at the cost of stiffer contact lines (probed on 48 x 32 outside the report, without the volume constraint: drift "
-                               "1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 / 0.637 / 0.611; on 72 x 48: 0.65 / 0.58 % "
-                               "at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), but it has blown up where the contact lines are stiffest "
-                               "({}16 x 10 cells at Ca = 0.1, We = 720, with eps = dr), so w stays the default. "
-                               "With eps = dr and the volume constraint w^2 failed in more of these runs. Its pinch-off is violent "
-                               "without the constraint too: on 32 x 21 at l_d = 0.1 the unconstrained run blows up at "
-                               "t = 0.324, 0.013 after its rupture at t = 0.311 (probed outside the report), and the constraint's "
+                               "liquid that the Cahn-Hilliard step keeps inside phi > 0, and the volume constraint "
+                               "puts back the rest (the largest sharp-volume drift of these runs: {:.1e}). The "
+                               "weight w = (1 - phi_P^2)(1 - phi_N^2) lets a halo of dissolved liquid spread into "
+                               "the gas beside the interface (phi about -0.97, the liquid's equilibrium bulk shift), "
+                               "and the halo grows as Ca falls (M = l_d^2 / Ca): w^2 stops most of it at the cost of "
+                               "stiffer contact lines (probed on 48 x 32 outside the report, without the volume "
+                               "constraint: drift 1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 / 0.637 / "
+                               "0.611; on 72 x 48: 0.65 / 0.58 % at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), but it has "
+                               "blown up where the contact lines are stiffest ({}16 x 10 cells at Ca = 0.1, We = "
+                               "720, with eps = dr), so w stays the default. With eps = dr and the volume constraint "
+                               "w^2 failed in more of these runs. Its pinch-off is violent without the constraint "
+                               "too: on 32 x 21 at l_d = 0.1 the unconstrained run blows up at t = 0.324, 0.013 "
+                               "after its rupture at t = 0.311 (probed outside the report), and the constraint's "
                                "slightly later pinch-off meets that instability before the neck has closed.",
                                qs.rupture_distance, held,
                                any_failed ? "the failures listed above; " : ""));

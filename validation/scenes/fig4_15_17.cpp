@@ -97,8 +97,8 @@ void fig_4_15_17(SceneContext& ctx) {
       if (sw.axis == "Ca") {
         ctx.check_close("S* at Ca = 1e-4 against the thesis's asymptote (Fig. 4-16), " + name, c.asymptote_ca,
                         s.front(), wp::core::Tolerance{0.0, 0.05},
-                        "5 %: the thesis's own band around its asymptote, which also bounds our We = 0.01 reading of "
-                        "its We = 1e-4");
+                        "5 %: the thesis's own band around its asymptote, which also bounds our We = 0.01 reading "
+                        "of its We = 1e-4");
         ctx.check_close("S* at Ca = 1e-3 within 5 % of S* at Ca = 1e-4, " + name, s.front(), s[index_of(sw.x, 1e-3)],
                         wp::core::Tolerance{0.0, 0.05},
                         "thesis 4.6.2 (Fig. 4-16): within 5 % of the asymptote up to Ca = 1e-3");
@@ -123,8 +123,8 @@ void fig_4_15_17(SceneContext& ctx) {
                     c.asymptote_we_bo, *base[k], wp::core::Tolerance{0.0, 0.05},
                     "thesis 4.6.2: within 5 % of the asymptote up to We = 1e-2 and Bo = 1");
     got += fmt::format(
-        "{}: S* {:.3f} at Ca = 1e-3, We = 0.01, Bo = 0 (Young-Laplace {:.3f}; the thesis's asymptote {:.2f}, "
-        "its simplified model {:.2f}). ",
+        "{}: S* {:.3f} at Ca = 1e-3, We = 0.01, Bo = 0 (Young-Laplace {:.3f}; the thesis's asymptote {:.2f}, its "
+        "simplified model {:.2f}). ",
         name, *base[k], yl, c.asymptote_we_bo, c.simplified);
   }
   ctx.write_csv("fig4-15-17-asymptotes.csv", {{"case (-)", ids},
@@ -132,8 +132,8 @@ void fig_4_15_17(SceneContext& ctx) {
                                               {"S* thesis asymptote (-)", thesis},
                                               {"S* Young-Laplace (-)", young_laplace}});
   ctx.no_data("S* against We, Ca and Bo (Figs. 4-15, 4-16, 4-17)", nullptr,
-              "the figures are missing from the thesis text and not digitized; the thesis states their asymptotes and "
-              "5 % bands");
+              "the figures are missing from the thesis text and not digitized; the thesis states their asymptotes "
+              "and 5 % bands");
   ctx.thesis_states(
       "Cases (V, theta) = (0.1, 30), (0.2, 20), (0.3, 10 deg); simplified model 0.65 / 0.76 / 0.78. S* rises with "
       "We (Ca = 1e-3) toward the asymptotes 0.64 / 0.83 / 0.90 for We <= 1e-4, within 5 % of them up to We = 1e-2; "
@@ -149,12 +149,12 @@ void fig_4_15_17(SceneContext& ctx) {
       "the exact quasi-static S* ({:.3f} / {:.3f}, Young-Laplace), by {} / {}: even a converged solver that reaches "
       "the quasi-static limit at low Ca, We and Bo would not meet them (quasi-static-asymptotes compares them "
       "further). Case 1's asymptote is {} from Young-Laplace. Here cases 2 and 3 give S* {:.3f} / {:.3f} on {} x {} "
-      "cells, {} / {} from Young-Laplace. Their contact lines lie at r = 0.55-0.7, near the outer boundary r_out = 0.8 "
-      "where the sphere-fitted cells are most skewed. With eps = dr (the default before the lattice potential made it "
-      "1.5 dr, dyn-interface-pinning) case 2 ruptured below the quasi-static S* (0.661) and case 3 blew up near its "
-      "contact line; probed then with the walls held still from the exact equilibrium at 0.8 S* (the code was not "
-      "kept), the neck of V = 0.2, 20 deg settled 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = 0.3, 30 deg: "
-      "4.7 %), and a domain of r_out = 0.9 blew up as well.",
+      "cells, {} / {} from Young-Laplace. Their contact lines lie at r = 0.55-0.7, near the outer boundary r_out = "
+      "0.8 where the sphere-fitted cells are most skewed. With eps = dr (the default before the lattice potential "
+      "made it 1.5 dr, dyn-interface-pinning) case 2 ruptured below the quasi-static S* (0.661) and case 3 blew up "
+      "near its contact line; probed then with the walls held still from the exact equilibrium at 0.8 S* (the code "
+      "was not kept), the neck of V = 0.2, 20 deg settled 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = 0.3, "
+      "30 deg: 4.7 %), and a domain of r_out = 0.9 blew up as well.",
       kCases[1].asymptote_we_bo, kCases[2].asymptote_we_bo, young_laplace[1], young_laplace[2],
       pct(kCases[1].asymptote_we_bo, young_laplace[1]), pct(kCases[2].asymptote_we_bo, young_laplace[2]),
       pct(kCases[0].asymptote_we_bo, young_laplace[0]), ours[1], ours[2], nr, 2 * nr / 3,
