@@ -97,25 +97,40 @@ void slow_stretching(SceneContext& ctx) {
 }
 
 // Three grids of ratio 1.5 (as Table 4-3's 5040 / 10800 / 24300 cells): S*, the ratio of successive
-// differences, the observed order and (if monotone) the Richardson estimate with Roache's GCI.
+// differences, the observed order and (if monotone) the Richardson estimate with Roache's GCI; and
+// the neck radius when the gap passes `neck_gap` (read off the history, recorded every 5 steps).
 struct GridSeries {
-  std::vector<double> s, cells, secs, steps, drift, put_back;
-  Convergence conv;
+  std::vector<double> s, cells, secs, steps, drift, put_back, neck;
+  Convergence conv, neck_conv;
 };
+
+// The neck radius at the gap `gap`, interpolated linearly in the gap between recorded states.
+double neck_at_gap(const std::vector<FlowState>& history, double gap) {
+  for (std::size_t k = 1; k < history.size(); ++k)
+    if (history[k].separation >= gap) {
+      const FlowState &a = history[k - 1], &b = history[k];
+      return a.neck_radius + (gap - a.separation) / (b.separation - a.separation) * (b.neck_radius - a.neck_radius);
+    }
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 // eps_fixed > 0: the interface width eps / R held fixed (the same diffuse-interface model on every
 // grid); 0: eps tied to dr at the default width, so that the model tends to its sharp-interface limit with the grid.
 GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs,
-                       MobilityWeight weight = GridParams{}.mobility_weight) {
+                       MobilityWeight weight = GridParams{}.mobility_weight, double ca = 1e-2, double neck_gap = 0.0) {
   GridSeries g;
+  RuptureOptions opt;
+  opt.progress_every = 5;
   for (int n : grids) {
     const double cahn = eps_fixed > 0.0 ? eps_fixed / (GridParams{}.r_out / n) : GridParams{}.cahn;
-    const Run run = stretch(30, 30, 1e-2, n, s_qs, FlowParams{}.diffusion_length, weight, cahn);
+    const Run run = stretch(30, 30, ca, n, s_qs, FlowParams{}.diffusion_length, weight, cahn, opt);
     g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
     g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
     g.put_back.push_back(run.r.integral_drift);
+    g.neck.push_back(neck_at_gap(run.r.history, neck_gap));
   }
   g.conv = richardson(g.s[0], g.s[1], g.s[2], 1.5);
+  g.neck_conv = richardson(g.neck[0], g.neck[1], g.neck[2], 1.5);
   return g;
 }
 
@@ -141,8 +156,14 @@ void grid_study(SceneContext& ctx) {
   // 1.5 cells across the interface (the Rayleigh-Plateau rung needed eps >= 1.5..2 dr).
   const double eps = 1.5 * GridParams{}.r_out / coarse;
   const GridSeries fixed = grid_series({coarse, medium, fine}, eps, qs.rupture_distance);
-  // The sharp-interface limit: eps = 1.5 dr (the default) on 32 x 21 and the coarse and medium presets.
-  const GridSeries sharp = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance);
+  // The sharp-interface limit: eps = 1.5 dr (the default) on 32 x 21 and the coarse and medium presets,
+  // with the neck at a gap every grid's bridge reaches unbroken (the coarsest ruptures at about 0.69).
+  constexpr double kNeckGap = 0.65;
+  const GridSeries sharp =
+      grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, GridParams{}.mobility_weight, 1e-2, kNeckGap);
+  // The same at Ca = 1e-3 (We = 0.07), the upper end of the thesis's quasi-static zone (4.8.3.2).
+  const GridSeries sharp_slow =
+      grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, GridParams{}.mobility_weight, 1e-3);
   // The same with a constant mobility (Yue, Zhou & Feng 2010 find the sharp-interface limit for it
   // at a fixed l_d), whose large halo the volume constraint puts back.
   const GridSeries sharp_constant = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, MobilityWeight::constant);
@@ -151,10 +172,16 @@ void grid_study(SceneContext& ctx) {
   ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
                                        {"steps (-)", fixed.steps}, {"volume drift (-)", fixed.drift},
                                        {"liquid put back (-)", fixed.put_back}, {"|S* - S*_Richardson| (-)", err}});
-  ctx.write_csv("dyn-grid-study-sharp-limit.csv", {{"cells (-)", sharp.cells}, {"S* (-)", sharp.s}, {"wall seconds (s)", sharp.secs},
-                                                   {"volume drift (-)", sharp.drift}, {"liquid put back (-)", sharp.put_back},
+  ctx.write_csv("dyn-grid-study-sharp-limit.csv", {{"cells (-)", sharp.cells},
+                                                   {"S* (-)", sharp.s},
+                                                   {"wall seconds (s)", sharp.secs},
+                                                   {"volume drift (-)", sharp.drift},
+                                                   {"liquid put back (-)", sharp.put_back},
                                                    {"S* constant mobility (-)", sharp_constant.s},
-                                                   {"liquid put back constant mobility (-)", sharp_constant.put_back}});
+                                                   {"liquid put back constant mobility (-)", sharp_constant.put_back},
+                                                   {fmt::format("neck at S = {} (-)", kNeckGap), sharp.neck},
+                                                   {"S* Ca = 1e-3 (-)", sharp_slow.s},
+                                                   {"liquid put back Ca = 1e-3 (-)", sharp_slow.put_back}});
   ctx.figure({"dyn-grid-study.png", "Grid study at Ca = 0.01 (V = 0.1, theta = 30), eps fixed: S* error against cost",
               "wall seconds", "|S* - Richardson estimate|", true, true,
               {{"NS, eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
@@ -168,23 +195,35 @@ void grid_study(SceneContext& ctx) {
               {{"eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "cells (-)", "S* (-)", "points"},
                {tied, "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"},
                {tied + ", constant mobility", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* constant mobility (-)",
-                "points"}}});
+                "points"},
+               {tied + ", Ca = 1e-3", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* Ca = 1e-3 (-)", "points"}}});
   ctx.check_true("S* converges monotonically under refinement at fixed eps (ratio of differences > 1)", "> 1", fixed.conv.q,
                  fixed.conv.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
   ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.conv.order,
                  fixed.conv.order >= 1.0 && fixed.conv.order <= 2.0,
                  "the scheme's formal orders: second order in space (first at limited extrema), first order in time "
                  "with dt ~ h^1.5 (capillary limit), so the observed order of S* lies between 1 and 2");
-  ctx.check_true("S* converges as " + tied + " falls with the grid (sharp-interface limit)", "> 1", sharp.conv.q,
-                 sharp.conv.monotone, "the model's own limit: without it S* depends on the interface width");
+  ctx.check_true("S* converges as " + tied + " falls with the grid (sharp-interface limit), Ca = 0.01", "> 1",
+                 sharp.conv.q, sharp.conv.monotone,
+                 "the model's own limit: without it S* depends on the interface width");
+  ctx.check_true(
+      fmt::format("the neck radius at S = {} converges as {} falls with the grid, Ca = 0.01", kNeckGap, tied), "> 1",
+      sharp.neck_conv.q, sharp.neck_conv.monotone,
+      "the flow before pinch-off has the sharp-interface limit that S* lacks at this Ca (the finding below)");
+  ctx.check_true("S* converges as " + tied + " falls with the grid (sharp-interface limit), Ca = 1e-3", "> 1",
+                 sharp_slow.conv.q, sharp_slow.conv.monotone,
+                 "the model's own limit, where the thesis's Table 4-3 was run: the quasi-static zone");
   const double medium_secs = sharp.secs[2];
   ctx.check_true("medium-grid (72 x 48) rupture run at Ca = 0.01 under 30 s", "< 30 s", medium_secs, medium_secs < 30.0,
                  "issue 6 speed target (wall time of this run, single-threaded, on the machine that wrote the report)");
   ctx.thesis_states("Table 4-3 (Ca ~ 1.4e-5): S* = 0.638 / 0.634 / 0.633 on grids of 5040 / 10800 / 24300 cells.");
   ctx.we_got(
       fmt::format("At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. With "
-                  "{}, {}. With {} and a constant mobility, {}.",
-                  qs.rupture_distance, eps, describe(fixed), tied, describe(sharp), tied, describe(sharp_constant)));
+                  "{}, {}; the neck at S = {} is {:.4f} / {:.4f} / {:.4f} (ratio of differences {:.2f}, observed "
+                  "order {:.2f}, Richardson {:.4f}). With {} and a constant mobility, {}. At Ca = 1e-3 with {}, {}.",
+                  qs.rupture_distance, eps, describe(fixed), tied, describe(sharp), kNeckGap, sharp.neck[0],
+                  sharp.neck[1], sharp.neck[2], sharp.neck_conv.q, sharp.neck_conv.order, sharp.neck_conv.limit, tied,
+                  describe(sharp_constant), tied, describe(sharp_slow)));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
       "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w "
@@ -201,16 +240,24 @@ void grid_study(SceneContext& ctx) {
           : std::string("It has no limit on these grids either.")));
   ctx.we_got(
       "Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
-      "order between the scheme's formal orders, and Richardson gives its grid-converged S*. Its sharp-interface "
-      "limit does not come: with eps tied to dr, S* grows as the grid is refined (at eps = dr and at 1.5 dr). The "
-      "degenerate mobility lets liquid diffuse only inside the interface layer, so the diffusion that thins the "
-      "neck shrinks with eps and the bridge holds on longer. Scaling M with 1 / eps is not enough (probed outside "
-      "the report without the volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 columns). "
-      "The liquid that the Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a "
-      "property of the model at a given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the "
-      "interface (phi about -0.97 where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls "
-      "with eps (the amounts put back above). The constraint holds the sharp volume but does not give the "
-      "sharp-interface limit either.");
+      "order between the scheme's formal orders, and Richardson gives its grid-converged S*. With eps tied to dr "
+      "the answer depends on the speed. At Ca = 1e-3 S* converges (the values above). At Ca = 0.01 (We = 7.2) it "
+      "does not on these grids: S* grows by a larger step at each refinement (0.8085 on 108 x 72, probed with "
+      "`wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.01 --grid 108`), while the neck at "
+      "S = 0.65, before any of the grids' bridges breaks, converges at first order. The flow converges; the moment "
+      "of pinch-off does not. At this speed the last thinning of the neck is Cahn-Hilliard diffusion: on 48 x 32, "
+      "S* is 0.856 / 0.727 / 0.670 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility), against 0.643 / 0.628 / "
+      "0.617 at Ca = 1e-3 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
+      "--grid 48 --diffusion-length 0.05`). The degenerate weight confines that diffusion to the interface layer; "
+      "its sharp-interface limit is surface diffusion with a coefficient of order M eps (Cahn, Elliott & "
+      "Novick-Cohen 1996), which vanishes with eps, so at every refinement the bridge holds on longer. At Ca = 1e-3 "
+      "the bridge breaks within 1-5 % past the quasi-static fold, where it collapses on its own, and S* depends on "
+      "l_d seven times less. Scaling M with 1 / eps (a fixed surface-diffusion coefficient) is not enough at Ca = "
+      "0.01 (probed outside the report at eps = dr without the volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / "
+      "0.912 on 48 / 72 / 108 columns). The liquid that the Cahn-Hilliard step moves out of phi > 0 (put back by "
+      "the volume constraint) is a property of the model at a given eps. It is the liquid's equilibrium bulk shift "
+      "in a halo of gas next to the interface (phi about -0.97 where mu_c ~ 3, about the bulk value mu_c eps "
+      "sqrt(2) / 3 above -1). It falls with eps (the amounts put back above).");
   ctx.we_got(
       "Finding (probed at eps = dr, the default before): the neck's pinch-off is driven by Cahn-Hilliard diffusion, "
       "not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R gives 0.7472 / 0.7876 on "

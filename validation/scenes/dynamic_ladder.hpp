@@ -171,7 +171,8 @@ inline Run stretch_case(double volume, double ti, double tj, double s_qs, const 
 inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
                    double l_d = rupture::dynamic::FlowParams{}.diffusion_length,
                    rupture::dynamic::MobilityWeight weight = rupture::dynamic::GridParams{}.mobility_weight,
-                   double cahn = rupture::dynamic::GridParams{}.cahn) {
+                   double cahn = rupture::dynamic::GridParams{}.cahn,
+                   const rupture::dynamic::RuptureOptions& opt = {}) {
   namespace dyn = rupture::dynamic;
   dyn::FlowParams f;
   f.ca = ca;
@@ -182,7 +183,7 @@ inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
   g.nz = 2 * nr / 3;
   g.mobility_weight = weight;
   g.cahn = cahn;
-  return stretch_case(0.1, ti, tj, s_qs, f, g);
+  return stretch_case(0.1, ti, tj, s_qs, f, g, opt);
 }
 
 // Inertia negligible: We = 0.01, the thesis's bound below which surface tension dominates inertia
