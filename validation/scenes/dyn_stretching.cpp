@@ -27,7 +27,7 @@ using ladder::stretch;
 
 void slow_stretching(SceneContext& ctx) {
   const std::vector<double> cas{0.01, 0.003, 1e-3, 3e-4, 1e-4};  // [2]: Table 4-6's Ca = 1e-3
-  const int nr = ctx.full() ? 48 : 32;
+  const int nr = ctx.full() ? 48 : 32, finer = 3 * nr / 2;       // finer: the grid refined by 1.5, eps tied to dr
   std::vector<Column> cols{{"Ca (-)", cas}};
   Figure fig{"dyn-slow-stretching.png", "Stretching to rupture: S* against Ca (V = 0.1)", "Ca", "S* / R", true, false, {}};
   std::string got;
@@ -52,9 +52,22 @@ void slow_stretching(SceneContext& ctx) {
                    f3_list(s), increasing(rising_with_ca), "thesis Fig. 4-16: S* rises with Ca");
     ctx.check_close("S* at the lowest Ca (1e-4) against the quasi-static S*, " + name, qs.rupture_distance, s.back(),
                     wp::core::Tolerance{0.0, 0.05}, "thesis: within 5 % of the quasi-static asymptote for Ca <= 1e-3 (Fig. 4-16)");
+    std::string refined;
     if (ti == tj) {
       ctx.check_close("transfer fraction at the lowest Ca, " + name, qs.transfer_fraction, tf.back(), wp::core::Tolerance{0.02, 0.0},
                       "the symmetric split; 0.02 is the thesis's plotting precision of TF (Figs. 4-22..4-26)");
+      const double s_fine = stretch(ti, tj, cas.back(), finer, qs.rupture_distance).r.rupture_distance;
+      ctx.check_true(
+          fmt::format("S* at the lowest Ca approaches the quasi-static S* as the grid is refined ({} to {} columns, "
+                      "eps tied to dr), {}",
+                      nr, finer, name),
+          "smaller |S* - quasi-static|", fmt::format("{:.4f} / {:.4f}", s.back(), s_fine),
+          std::abs(s_fine - qs.rupture_distance) < std::abs(s.back() - qs.rupture_distance),
+          "issue 6, rung 5: S* converges to the quasi-static value as the grid is refined and the speed lowered");
+      refined = fmt::format(
+          "On {} x {} cells at Ca = {}: S* {:.4f} ({:+.1f} % against the quasi-static S*, {:+.1f} % on {} x {}). ",
+          finer, 2 * finer / 3, cas.back(), s_fine, 100 * (s_fine / qs.rupture_distance - 1),
+          100 * (s.back() / qs.rupture_distance - 1), nr, 2 * nr / 3);
     } else {
       // Unequal angles: past the fold the bridge collapses dynamically at any Ca, so the split
       // at the fold's neck is not the low-Ca limit; the thesis's own Navier-Stokes runs are the reference.
@@ -62,6 +75,15 @@ void slow_stretching(SceneContext& ctx) {
                       0.560, s[2], wp::core::Tolerance{0.0, 0.01}, "1 %: the thesis's coarse-to-fine spread (0.557 / 0.560 / 0.562)");
       ctx.check_close("TF of sphere j at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6), " + name, 0.049,
                       1.0 - tf[2], wp::core::Tolerance{0.02, 0.0}, "0.02: the thesis's plotting precision of TF (Figs. 4-22..4-26)");
+      const DynamicRupture fine = stretch(ti, tj, cas[2], finer, qs.rupture_distance).r;
+      const double sf = fine.rupture_distance;
+      const std::string where = (s[2] - 0.560) * (sf - 0.560) < 0.0 ? "between the two grids'"
+                                : sf > 0.560                        ? "below both grids'"
+                                                                    : "above both grids'";
+      refined = fmt::format(
+          "On {} x {} cells at Ca = {}: S* {:.4f}, TF_j {:.3f} (Table 4-6: 0.560, 0.049): the thesis's S* lies {}, "
+          "and with eps tied to dr S* grows with the grid (dyn-grid-study). ",
+          finer, 2 * finer / 3, cas[2], sf, 1.0 - fine.transfer_fraction, where);
     }
     ctx.check_true("sharp liquid volume drift below 0.5 % up to rupture, " + name, "< 0.005",
                    fmt::format("{:.4f}", fmt::join(drift, " / ")), *std::max_element(drift.begin(), drift.end()) < 0.005,
@@ -72,6 +94,7 @@ void slow_stretching(SceneContext& ctx) {
                        name, qs.rupture_distance, qs.transfer_fraction, nr, 2 * nr / 3, f3_list(s),
                        f3_list(tf), fmt::format("{}", fmt::join(cas, " / ")),
                        fmt::format("{:.1e}", fmt::join(drift, " / ")), f3_list(put_back));
+    got += refined;
   }
   got +=
       "Finding: for unequal angles the split at the Young-Laplace fold's neck (TF_i 0.875 for 30/50) is not the "
