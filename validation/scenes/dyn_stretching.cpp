@@ -179,6 +179,10 @@ void grid_study(SceneContext& ctx) {
   // 1.5 cells across the interface (the Rayleigh-Plateau rung needed eps >= 1.5..2 dr).
   const double eps = 1.5 * GridParams{}.r_out / coarse;
   const GridSeries fixed = grid_series({coarse, medium, fine}, eps, qs.rupture_distance);
+  // A wider interface held fixed (1.5 dr of 32 columns) on 32 / 48 / 72: the grid-converged S* at
+  // two widths (the limits taken in order, as for the static bridge's pressure).
+  const double eps_wide = 1.5 * GridParams{}.r_out / 32;
+  const GridSeries wide = grid_series({32, coarse, medium}, eps_wide, qs.rupture_distance);
   // The sharp-interface limit: eps = 1.5 dr (the default) on 32 x 21 and the coarse and medium presets,
   // with the neck at a gap every grid's bridge reaches unbroken (the coarsest ruptures at about 0.69).
   constexpr double kNeckGap = 0.65;
@@ -187,6 +191,8 @@ void grid_study(SceneContext& ctx) {
   // The same at Ca = 1e-3 (We = 0.07), the upper end of the thesis's quasi-static zone (4.8.3.2).
   const GridSeries sharp_slow =
       grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, GridParams{}.mobility_weight, 1e-3);
+  const GridSeries wide_slow =
+      grid_series({32, coarse, medium}, eps_wide, qs.rupture_distance, GridParams{}.mobility_weight, 1e-3);
   // The same with a constant mobility (Yue, Zhou & Feng 2010 find the sharp-interface limit for it
   // at a fixed l_d), whose large halo the volume constraint puts back.
   const GridSeries sharp_constant = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, MobilityWeight::constant);
@@ -209,6 +215,8 @@ void grid_study(SceneContext& ctx) {
               "wall seconds", "|S* - Richardson estimate|", true, true,
               {{"NS, eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
   const std::string tied = fmt::format("eps = {} dr", GridParams{}.cahn);
+  ctx.write_csv("dyn-grid-study-wide.csv",
+                {{"cells (-)", wide.cells}, {"S* Ca = 0.01 (-)", wide.s}, {"S* Ca = 1e-3 (-)", wide_slow.s}});
   ctx.figure({"dyn-grid-study-s.png",
               "S* against cells: eps fixed, and " + tied + " (sharp-interface limit)",
               "cells",
@@ -219,7 +227,11 @@ void grid_study(SceneContext& ctx) {
                {tied, "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"},
                {tied + ", constant mobility", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* constant mobility (-)",
                 "points"},
-               {tied + ", Ca = 1e-3", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* Ca = 1e-3 (-)", "points"}}});
+               {tied + ", Ca = 1e-3", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* Ca = 1e-3 (-)", "points"},
+               {"eps = " + fmt::format("{:.4f}", eps_wide) + " R", "dyn-grid-study-wide.csv", "cells (-)",
+                "S* Ca = 0.01 (-)", "points"},
+               {"eps = " + fmt::format("{:.4f}", eps_wide) + " R, Ca = 1e-3", "dyn-grid-study-wide.csv", "cells (-)",
+                "S* Ca = 1e-3 (-)", "points"}}});
   ctx.check_true("S* converges monotonically under refinement at fixed eps (ratio of differences > 1)", "> 1", fixed.conv.q,
                  fixed.conv.monotone, "Richardson extrapolation needs monotone convergence (Table 4-3 converges: 0.638 / 0.634 / 0.633)");
   ctx.check_true("observed order at fixed eps between 1 and 2", "[1, 2]", fixed.conv.order,
@@ -233,20 +245,23 @@ void grid_study(SceneContext& ctx) {
       fmt::format("the neck radius at S = {} converges as {} falls with the grid, Ca = 0.01", kNeckGap, tied), "> 1",
       sharp.neck_conv.q, sharp.neck_conv.monotone,
       "the flow before pinch-off has the sharp-interface limit that S* lacks at this Ca (the finding below)");
-  ctx.check_true("S* converges as " + tied + " falls with the grid (sharp-interface limit), Ca = 1e-3", "> 1",
-                 sharp_slow.conv.q, sharp_slow.conv.monotone,
-                 "the model's own limit, where the thesis's Table 4-3 was run: the quasi-static zone");
+  ctx.check_true(
+      fmt::format("S* converges monotonically under refinement at fixed eps = {:.4f} R, Ca = 1e-3", eps_wide), "> 1",
+      wide_slow.conv.q, wide_slow.conv.monotone,
+      "Richardson extrapolation needs monotone convergence; Ca = 1e-3 is the upper end of the thesis's quasi-static "
+      "zone, where its Table 4-3 was run");
   const double medium_secs = sharp.secs[2];
   ctx.check_true("medium-grid (72 x 48) rupture run at Ca = 0.01 under 30 s", "< 30 s", medium_secs, medium_secs < 30.0,
                  "issue 6 speed target (wall time of this run, single-threaded, on the machine that wrote the report)");
   ctx.thesis_states("Table 4-3 (Ca ~ 1.4e-5): S* = 0.638 / 0.634 / 0.633 on grids of 5040 / 10800 / 24300 cells.");
-  ctx.we_got(
-      fmt::format("At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. With "
-                  "{}, {}; the neck at S = {} is {:.4f} / {:.4f} / {:.4f} (ratio of differences {:.2f}, observed "
-                  "order {:.2f}, Richardson {:.4f}). With {} and a constant mobility, {}. At Ca = 1e-3 with {}, {}.",
-                  qs.rupture_distance, eps, describe(fixed), tied, describe(sharp), kNeckGap, sharp.neck[0],
-                  sharp.neck[1], sharp.neck[2], sharp.neck_conv.q, sharp.neck_conv.order, sharp.neck_conv.limit, tied,
-                  describe(sharp_constant), tied, describe(sharp_slow)));
+  ctx.we_got(fmt::format(
+      "At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. At eps = {:.4f} "
+      "R fixed, {}. With {}, {}; the neck at S = {} is {:.4f} / {:.4f} / {:.4f} (ratio of differences {:.2f}, "
+      "observed order {:.2f}, Richardson {:.4f}). With {} and a constant mobility, {}. At Ca = 1e-3 with {}, {}. At "
+      "Ca = 1e-3 with eps = {:.4f} R fixed, {}.",
+      qs.rupture_distance, eps, describe(fixed), eps_wide, describe(wide), tied, describe(sharp), kNeckGap,
+      sharp.neck[0], sharp.neck[1], sharp.neck[2], sharp.neck_conv.q, sharp.neck_conv.order, sharp.neck_conv.limit,
+      tied, describe(sharp_constant), tied, describe(sharp_slow), eps_wide, describe(wide_slow)));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
       "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w "
@@ -261,26 +276,38 @@ void grid_study(SceneContext& ctx) {
                         "coarsest grid, so w stays the default.",
                         cm.q, cm.order, cm.limit, 100 * sharp_constant.put_back[0])
           : std::string("It has no limit on these grids either.")));
-  ctx.we_got(
+  ctx.we_got(fmt::format(
       "Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
-      "order between the scheme's formal orders, and Richardson gives its grid-converged S*. With eps tied to dr "
-      "the answer depends on the speed. At Ca = 1e-3 S* converges (the values above). At Ca = 0.01 (We = 7.2) it "
-      "does not on these grids: S* grows by a larger step at each refinement (0.8085 on 108 x 72, probed with "
-      "`wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.01 --grid 108`), while the neck at "
-      "S = 0.65, before any of the grids' bridges breaks, converges at first order. The flow converges; the moment "
-      "of pinch-off does not. At this speed the last thinning of the neck is Cahn-Hilliard diffusion: on 48 x 32, "
-      "S* is 0.856 / 0.727 / 0.670 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility), against 0.643 / 0.628 / "
-      "0.617 at Ca = 1e-3 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
-      "--grid 48 --diffusion-length 0.05`). The degenerate weight confines that diffusion to the interface layer; "
-      "its sharp-interface limit is surface diffusion with a coefficient of order M eps (Cahn, Elliott & "
-      "Novick-Cohen 1996), which vanishes with eps, so at every refinement the bridge holds on longer. At Ca = 1e-3 "
-      "the bridge breaks within 1-5 % past the quasi-static fold, where it collapses on its own, and S* depends on "
-      "l_d seven times less. Scaling M with 1 / eps (a fixed surface-diffusion coefficient) is not enough at Ca = "
-      "0.01 (probed outside the report at eps = dr without the volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / "
-      "0.912 on 48 / 72 / 108 columns). The liquid that the Cahn-Hilliard step moves out of phi > 0 (put back by "
-      "the volume constraint) is a property of the model at a given eps. It is the liquid's equilibrium bulk shift "
-      "in a halo of gas next to the interface (phi about -0.97 where mu_c ~ 3, about the bulk value mu_c eps "
-      "sqrt(2) / 3 above -1). It falls with eps (the amounts put back above).");
+      "order between the scheme's formal orders, and Richardson gives its grid-converged S*. With eps tied to dr the "
+      "answer depends on the speed. At Ca = 1e-3 the tied series converges on these grids (the values above), but "
+      "slowly: a fourth grid gives 0.6397 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 "
+      "--contact-angles-deg 30 --ca 0.001 --grid 108`), so the differences run 0.0092 / 0.0064 / 0.0054. Taken in "
+      "order, the limits show S* rising as eps falls at this speed too: grid-converged {:.4f} at eps = {:.4f} R "
+      "(above) and 0.6292 at 0.0250 R (0.6279 / 0.6291 / 0.6292 on 48 / 72 / 108 columns; probed with `--ca 0.001 "
+      "--grid 108 --interface-cells 3.375`). Two widths cannot show whether that rise stops; a third (162 columns at "
+      "this Ca) costs about an hour. At Ca = 0.01 (We = 7.2) it does not on these grids: S* grows by a larger step "
+      "at each refinement (0.8085 on 108 x 72, probed with `wetparticles bridge-dynamic --volume 0.1 "
+      "--contact-angles-deg 30 --ca 0.01 --grid 108`), while the neck at S = 0.65, before any of the grids' bridges "
+      "breaks, converges at first order. The flow converges; the moment of pinch-off does not. Taking the limits in "
+      "order (grid-converged at a fixed eps, then eps falling, as for the static bridge's pressure in "
+      "dyn-static-bridge) shows that this is the model, not the grid: the grid-converged S* is {:.4f} at eps = "
+      "{:.4f} R and {:.4f} at {:.4f} R (above), and 0.7458 at 0.0167 R (0.7647 / 0.7568 / 0.7522 on 72 / 108 / 162 "
+      "columns, observed order 1.34; probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 "
+      "--ca 0.01 --grid 162 --interface-cells 3.375`): it rises by about the same step each time eps falls by 1.5, "
+      "as a growth in log(1 / eps) would. At this speed the last thinning of the neck is Cahn-Hilliard diffusion: on "
+      "48 x 32, S* is 0.856 / 0.727 / 0.670 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility), against 0.643 / "
+      "0.628 / 0.617 at Ca = 1e-3 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 "
+      "--ca 0.001 --grid 48 --diffusion-length 0.05`). The degenerate weight confines that diffusion to the "
+      "interface layer; its sharp-interface limit is surface diffusion with a coefficient of order M eps (Cahn, "
+      "Elliott & Novick-Cohen 1996), which vanishes with eps, so at every refinement the bridge holds on longer. At "
+      "Ca = 1e-3 the bridge breaks within 1-5 % past the quasi-static fold, where it collapses on its own, and S* "
+      "depends on l_d seven times less. Scaling M with 1 / eps (a fixed surface-diffusion coefficient) is not enough "
+      "at Ca = 0.01 (probed outside the report at eps = dr without the volume constraint, from S0 = 0.4: S* 0.860 / "
+      "0.885 / 0.912 on 48 / 72 / 108 columns). The liquid that the Cahn-Hilliard step moves out of phi > 0 (put "
+      "back by the volume constraint) is a property of the model at a given eps. It is the liquid's equilibrium bulk "
+      "shift in a halo of gas next to the interface (phi about -0.97 where mu_c ~ 3, about the bulk value mu_c eps "
+      "sqrt(2) / 3 above -1). It falls with eps (the amounts put back above).",
+      wide_slow.conv.limit, eps_wide, wide.conv.limit, eps_wide, fixed.conv.limit, eps));
   ctx.we_got(
       "Finding (probed at eps = dr, the default before): the neck's pinch-off is driven by Cahn-Hilliard diffusion, "
       "not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R gives 0.7472 / 0.7876 on "
