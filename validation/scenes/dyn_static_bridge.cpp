@@ -71,70 +71,77 @@ double pressure_for_neck(const Case& k, const Meniscus& a, double neck) {
   return a.pressure + (b.pressure - a.pressure) * (neck - a.neck) / (b.neck - a.neck);
 }
 
-// The pressure of the 30/30 bridge against the interface's resolution: eps = 1, 1.5, 2 dr on the
-// finest fast grid; eps = 2 dr on three grids (ratio 1.5) with Richardson's estimate (eps and dr -> 0
-// together); and the sharp-interface limit taken in order: at each of three widths the pressure on
-// three grids (eps / dr = 1.5, 2.25, 3.375) and its grid-converged (Richardson) value, then those
-// values extrapolated to eps -> 0.
-std::string profile_resolution(SceneContext& ctx) {
-  const Case k{30, 30, 0.0};
-  const YoungLaplaceBridge yl(angles(0.1, k.ti, k.tj, k.bond));
-  const double p_yl = yl.equilibrium(0.4).pressure;
-  std::vector<double> cahns{1.0, 1.5, 2.0}, p_cahn;
-  for (double c : cahns) p_cahn.push_back(hold(k, 54, c).pressure);
-  const std::vector<int> grids{36, 54, 81};
-  std::vector<double> p2;
-  for (int n : grids) p2.push_back(n == 54 ? p_cahn[2] : hold(k, n, 2.0).pressure);  // 54 with eps = 2 dr: run above
-  const Convergence c = richardson(p2[0], p2[1], p2[2], 1.5);
-  ctx.check_true("pressure, theta 30/30, eps = 2 dr: monotone convergence on 36 / 54 / 81 columns", "> 1", c.q, c.monotone,
-                 "Richardson extrapolation needs monotone convergence");
-  // The limits in order. Widths: 1.5 dr of 24 / 36 / 54 columns; grids n0, 1.5 n0, 2.25 n0 (121.5 -> 122).
-  const double r_out = GridParams{}.r_out;
+// The sharp-interface limit of the pressure taken in order: at each of three widths (1.5 dr of 24 /
+// 36 / 54 columns) the pressure on three grids (eps / dr = 1.5, 2.25, 3.375; 121.5 -> 122 columns)
+// and its grid-converged (Richardson) value, then those values extrapolated to eps -> 0.
+std::string ordered_limit(SceneContext& ctx, const Case& k) {
+  const double p_yl = meniscus(k, 0.1).pressure, r_out = GridParams{}.r_out;
+  const std::string name = fmt::format("theta {:.0f}/{:.0f}", k.ti, k.tj);
   std::vector<double> widths, limits, grid_gci;
   std::string series;
   for (int n0 : {24, 36, 54}) {
     const double eps = GridParams{}.cahn * r_out / n0;
+    const std::vector<int> grids{n0, 3 * n0 / 2, static_cast<int>(std::lround(2.25 * n0))};
     std::vector<double> p;
-    for (int n : {n0, 3 * n0 / 2, static_cast<int>(std::lround(2.25 * n0))})
-      p.push_back(hold(k, n, eps * n / r_out).pressure);
+    for (int n : grids) p.push_back(hold(k, n, eps * n / r_out).pressure);
     const Convergence g = richardson(p[0], p[1], p[2], 1.5);
     ctx.check_true(
-        fmt::format("pressure, theta 30/30, eps = {:.4f} R fixed: monotone convergence under grid refinement "
-                    "(eps / dr = 1.5, 2.25, 3.375)",
-                    eps),
+        fmt::format("pressure, {}, eps = {:.4f} R fixed: monotone convergence under grid refinement (eps / dr "
+                    "= 1.5, 2.25, 3.375)",
+                    name, eps),
         "> 1", g.q, g.monotone, "Richardson extrapolation needs monotone convergence");
     widths.push_back(eps), limits.push_back(g.limit), grid_gci.push_back(g.gci);
     series += fmt::format(
         "eps = {:.4f} R: P = {:.4f} / {:.4f} / {:.4f} on {} / {} / {} columns (observed order {:.2f}, grid-converged "
         "P = {:.4f}, GCI {:.2f} %); ",
-        eps, p[0], p[1], p[2], n0, 3 * n0 / 2, std::lround(2.25 * n0), g.order, g.limit, 100 * g.gci);
+        eps, p[0], p[1], p[2], grids[0], grids[1], grids[2], g.order, g.limit, 100 * g.gci);
   }
   // eps -> 0: Richardson with the formal orders 1 and 2 and with the observed order bracket the limit.
   const Convergence e = richardson(limits[0], limits[1], limits[2], 1.5);
   auto extrapolated = [&](double order) { return limits[2] + (limits[2] - limits[1]) / (std::pow(1.5, order) - 1.0); };
   std::vector<double> ends{extrapolated(1.0), extrapolated(2.0)};
   if (e.monotone) ends.push_back(e.limit);
-  const double lo = *std::min_element(ends.begin(), ends.end()) - grid_gci[2] * std::abs(limits[2]),
-               hi = *std::max_element(ends.begin(), ends.end()) + grid_gci[2] * std::abs(limits[2]);
+  const double margin = grid_gci[2] * std::abs(limits[2]);
+  const double lo = *std::min_element(ends.begin(), ends.end()) - margin,
+               hi = *std::max_element(ends.begin(), ends.end()) + margin;
   ctx.check_true(
-      "pressure, theta 30/30: sharp-interface limit (grid-converged at each eps, then eps -> 0) against "
-      "Young-Laplace",
+      "pressure, " + name + ": sharp-interface limit (grid-converged at each eps, then eps -> 0) against Young-Laplace",
       fmt::format("{:.4f} in [{:.4f}, {:.4f}]", p_yl, lo, hi), fmt::format("{:.4f}", e.monotone ? e.limit : limits[2]),
       p_yl >= lo && p_yl <= hi,
       "the range of the eps -> 0 extrapolations with the formal orders 1 and 2 and the observed order, widened by "
       "the finest width's grid convergence index (Roache, factor of safety 1.25)");
-  ctx.write_csv("dyn-static-bridge-resolution.csv", {{"eps / dr (-)", cahns}, {"P on 54 columns (-)", p_cahn},
-                                                    {"columns (-)", {36.0, 54.0, 81.0}}, {"P with eps = 2 dr (-)", p2}});
-  ctx.write_csv("dyn-static-bridge-sharp-limit.csv",
+  ctx.write_csv("dyn-static-bridge-sharp-limit-" + fmt::format("{:.0f}-{:.0f}", k.ti, k.tj) + ".csv",
                 {{"eps (R)", widths}, {"grid-converged P (-)", limits}, {"grid GCI (-)", grid_gci}});
   return fmt::format(
-      "Interface resolution, theta 30/30 (Young-Laplace P {:.4f}): on 54 x 36 cells P = {} with eps = {} dr; with "
-      "eps = 2 dr on 36 / 54 / 81 columns P = {} (ratio of differences {:.2f}, observed order {:.2f}, Richardson P = "
-      "{:.4f}, GCI {:.1f} %). The limits taken in order: {}then eps -> 0: {:.4f} (observed order {:.2f}), {:.4f} / "
+      "The limits taken in order, {} (Young-Laplace P {:.4f}): {}then eps -> 0: {} (observed order {:.2f}), {:.4f} / "
       "{:.4f} with the orders 1 / 2. ",
-      p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
-      fmt::format("{:.4f}", fmt::join(p2, " / ")), c.q, c.order, c.limit, 100.0 * c.gci, series,
-      e.monotone ? e.limit : limits[2], e.order, ends[0], ends[1]);
+      name, p_yl, series, e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0],
+      ends[1]);
+}
+
+// The pressure of the 30/30 bridge against the interface's resolution: eps = 1, 1.5, 2 dr on the
+// finest fast grid, and eps = 2 dr on three grids (ratio 1.5) with Richardson's estimate (eps and dr
+// -> 0 together).
+std::string profile_resolution(SceneContext& ctx) {
+  const Case k{30, 30, 0.0};
+  const double p_yl = meniscus(k, 0.1).pressure;
+  std::vector<double> cahns{1.0, 1.5, 2.0}, p_cahn;
+  for (double c : cahns) p_cahn.push_back(hold(k, 54, c).pressure);
+  const std::vector<int> grids{36, 54, 81};
+  std::vector<double> p2;
+  for (int n : grids) p2.push_back(n == 54 ? p_cahn[2] : hold(k, n, 2.0).pressure);  // 54 with eps = 2 dr: run above
+  const Convergence c = richardson(p2[0], p2[1], p2[2], 1.5);
+  ctx.check_true("pressure, theta 30/30, eps = 2 dr: monotone convergence on 36 / 54 / 81 columns", "> 1", c.q,
+                 c.monotone, "Richardson extrapolation needs monotone convergence");
+  ctx.write_csv("dyn-static-bridge-resolution.csv", {{"eps / dr (-)", cahns}, {"P on 54 columns (-)", p_cahn},
+                                                    {"columns (-)", {36.0, 54.0, 81.0}}, {"P with eps = 2 dr (-)", p2}});
+  return fmt::format(
+             "Interface resolution, theta 30/30 (Young-Laplace P {:.4f}): on 54 x 36 cells P = {} with eps = {} dr; "
+             "with eps = 2 dr on 36 / 54 / 81 columns P = {} (ratio of differences {:.2f}, observed order {:.2f}, "
+             "Richardson P = {:.4f}, GCI {:.1f} %). ",
+             p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
+             fmt::format("{:.4f}", fmt::join(p2, " / ")), c.q, c.order, c.limit, 100.0 * c.gci) +
+         ordered_limit(ctx, k) + ordered_limit(ctx, Case{20, 40, 0.0});
 }
 
 void run(SceneContext& ctx) {
