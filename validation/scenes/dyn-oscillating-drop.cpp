@@ -29,11 +29,11 @@ struct OscRun {
   std::vector<double> t, d;
 };
 
-FlowParams flow() {
+FlowParams flow(double l_d = kDiffusion) {
   FlowParams f;
   f.ca = kCa;
   f.we = kWe;
-  f.diffusion_length = kDiffusion;
+  f.diffusion_length = l_d;
   f.speed = 0.0;
   return f;
 }
@@ -41,9 +41,9 @@ double omega_rayleigh() { return drop_oscillation_frequency(2, kRadius, kWe, kWe
 double gamma_lamb() { return lamb_damping_rate(2, kRadius, kCa / kWe); }  // nu = Ca / We in R^2 / (R / v)
 
 // Runs to t_end, sampling d = (pole height - equator radius) / (3 a / 2) (the P2 amplitude) 400 times.
-OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams{}.cahn) {
+OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams{}.cahn, double l_d = kDiffusion) {
   FlowCase c = mirror_box(1.0, 1.0, n, n, sphere_drop(kRadius, -0.5, kAmplitude));
-  c.flow = flow();
+  c.flow = flow(l_d);
   c.grid.cfl = cfl;
   c.grid.cahn = cahn;
   const auto t0 = std::chrono::steady_clock::now();
@@ -112,6 +112,47 @@ void resolved_interface(SceneContext& ctx, double t_end) {
       "with the double well fully linearized, s = f'', a scheme that is not robust: with it the CLI's 16 x 11 test "
       "bridge ruptured within its first 20 steps).",
       n[0], n[1], n[2], rw[0], rw[1], rw[2], c.q, c.order, c.limit, rg[0], rg[1], rg[2], rd[0], rd[1], rd[2]));
+}
+
+// The Cahn-Hilliard diffusion's own share of the damping (it relaxes the P2 shape by moving liquid
+// along the interface): on n = 24, the damping at a smaller and a larger diffusion length at the
+// default step, and at the smaller one extrapolated to dt -> 0 (first order, from the two smallest
+// steps) against the default l_d's extrapolation g0.
+void mobility_effect(SceneContext& ctx, double t_end, const std::vector<double>& cfls, const OscRun& default24,
+                     double g0) {
+  constexpr double kSmall = 0.0005, kLarge = 0.006;
+  const double w = omega_rayleigh(), g = gamma_lamb();
+  std::vector<OscRun> small;
+  for (double cfl : cfls) small.push_back(run_oscillation(24, cfl, t_end, GridParams{}.cahn, kSmall));
+  const OscRun large = run_oscillation(24, 0.25, t_end, GridParams{}.cahn, kLarge);
+  std::vector<double> gammas;
+  for (const auto& r : small) gammas.push_back(r.fit.gamma / g);
+  const std::size_t last = small.size() - 1;
+  const double gs = 2.0 * small[last].fit.gamma - small[last - 1].fit.gamma;
+  ctx.write_csv("mobility.csv",
+                {{"l_d (R)", {kSmall, kLarge}},
+                 {"gamma / gamma_Lamb at cfl 0.25 (-)", {small[0].fit.gamma / g, large.fit.gamma / g}},
+                 {"omega / omega_Rayleigh at cfl 0.25 (-)", {small[0].fit.omega / w, large.fit.omega / w}}});
+  ctx.check_true(
+      fmt::format("damping extrapolated to dt -> 0 nears Lamb's rate as the mobility falls (l_d {} -> {}), n = 24",
+                  kDiffusion, kSmall),
+      "smaller |gamma / gamma_Lamb - 1|", fmt::format("{:.3f} / {:.3f}", g0 / g, gs / g),
+      std::abs(gs / g - 1.0) < std::abs(g0 / g - 1.0),
+      "the Cahn-Hilliard diffusion relaxes the shape too: a damping of the model's own that falls with the mobility");
+  ctx.check_close(fmt::format("damping, n = 24, l_d = {}, extrapolated to dt -> 0", kSmall), g, gs,
+                  {0.0, damping_tolerance()},
+                  "Lamb's rate is the leading term for weak viscosity; " + damping_reason());
+  ctx.we_got(fmt::format(
+      "Mobility (n = 24): at cfl = 0.25 gamma / gamma_Lamb is {:.3f} / {:.3f} / {:.3f} and omega / omega_Rayleigh "
+      "{:.4f} / {:.4f} / {:.4f} for l_d = {} / {} / {}; at l_d = {} the damping is {} x Lamb's at cfl {}, {:.3f} x "
+      "extrapolated to dt -> 0 ({:.3f} x at the default l_d). Finding: the excess damping at the default settings is "
+      "two errors of the model's, both measured: the first-order time error of the linearized double well, and the "
+      "Cahn-Hilliard diffusion, which relaxes the P2 shape by moving liquid along the interface and falls with the "
+      "mobility. With both taken out the damping is within {:.0f} % of Lamb's rate.",
+      small[0].fit.gamma / g, default24.fit.gamma / g, large.fit.gamma / g, small[0].fit.omega / w,
+      default24.fit.omega / w, large.fit.omega / w, kSmall, kDiffusion, kLarge, kSmall,
+      fmt::format("{:.3f}", fmt::join(gammas, " / ")), fmt::format("{}", fmt::join(cfls, " / ")), gs / g, g0 / g,
+      100 * std::abs(gs / g - 1.0)));
 }
 
 void run(SceneContext& ctx) {
@@ -185,22 +226,20 @@ void run(SceneContext& ctx) {
       "eps^2). The constant s = 2 used before acted as an interfacial drag of order s sigma dt / (We rho a eps^2), "
       "which at fixed cfl grows under refinement (dt ~ h^1.5, eps ~ h): it gave 6.6 x on n = 32 (with eps = dr). The "
       "damping falls at first order with the time step (observed order {:.2f} from cfl {} / {} / {} on n = 24), and "
-      "its extrapolation to dt -> 0 is {:.2f} x Lamb's rate: below it, for reasons not found yet. (Probed outside "
-      "the repository on n = 24, cfl = 0.25, with the double well fully linearized, s = f'', which leaves no drag: "
-      "0.16 x with the force mu_c grad phi and 0.16 x with its potential form -phi grad mu_c, so the force's "
-      "discretization is not the cause. The same copy damped at 0.16 / 0.43 / 0.55 x Lamb's rate at Oh = 0.01 / 0.03 "
-      "/ 0.1: the viscous dissipation itself is too small. For the potential flow of the drop the one-fluid viscous "
-      "force lives only in the viscosity jump across the diffuse interface, which two or three cells resolve poorly; "
-      "that is the suspect.) The frequency extrapolated to dt -> 0 is {} off Rayleigh's on n = 24, and {} on n = 32 "
-      "at the default step: {:.2f} and {:.2f} times eps / a. The error is first order in eps / a (so is the eps = 2 "
-      "dr series below, which converges to Rayleigh's), and larger than the half of the Laplace-pressure error that "
-      "the tolerance allows: the interface is thick for this drop (a = {:.1f} eps on n = 32). With eps = dr the "
-      "frequency was 5.7 % low on n = 32 (the report at commit 85144f9), where the lattice potential "
-      "(dyn-interface-pinning) made its own error. The sharp volume changes by {} over the run on n = 32, held by "
-      "the volume constraint, which puts back {} of the liquid (mobility l_d^2 / Ca = 4e-4 at this Ca: the "
-      "Cahn-Hilliard step dissolves the drop slowly into the gas). Without the constraint the drop shrank by 1.0 % "
-      "and omega ~ a^(-3/2) rose by 0.5 % (12.94 on n = 32 in the report at commit 8d81d20): that shrinkage had "
-      "hidden part of the frequency error.",
+      "its extrapolation to dt -> 0 is {:.2f} x Lamb's rate; most of the rest of the excess is the Cahn-Hilliard "
+      "diffusion's (the mobility study below). (Probed outside the repository on n = 24, cfl = 0.25, with the double "
+      "well fully linearized, s = f'', which leaves no drag: 0.16 x with the force mu_c grad phi and 0.16 x with its "
+      "potential form -phi grad mu_c, and 0.16 / 0.43 / 0.55 x at Oh = 0.01 / 0.03 / 0.1; that scheme's own "
+      "first-order time error is in those numbers, and it was not extrapolated.) The frequency extrapolated to dt -> "
+      "0 is {} off Rayleigh's on n = 24, and {} on n = 32 at the default step: {:.2f} and {:.2f} times eps / a. The "
+      "error is first order in eps / a (so is the eps = 2 dr series below, which converges to Rayleigh's), and "
+      "larger than the half of the Laplace-pressure error that the tolerance allows: the interface is thick for this "
+      "drop (a = {:.1f} eps on n = 32). With eps = dr the frequency was 5.7 % low on n = 32 (the report at commit "
+      "85144f9), where the lattice potential (dyn-interface-pinning) made its own error. The sharp volume changes by "
+      "{} over the run on n = 32, held by the volume constraint, which puts back {} of the liquid (mobility l_d^2 / "
+      "Ca = 4e-4 at this Ca: the Cahn-Hilliard step dissolves the drop slowly into the gas). Without the constraint "
+      "the drop shrank by 1.0 % and omega ~ a^(-3/2) rose by 0.5 % (12.94 on n = 32 in the report at commit "
+      "8d81d20): that shrinkage had hidden part of the frequency error.",
       grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].fit.omega / w - 1),
       (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), 1.0 / eps_a(32), pc(grids[1].drift),
       pc(grids[1].put_back)));
@@ -220,6 +259,7 @@ void run(SceneContext& ctx) {
                   "the projection / Cahn-Hilliard splitting is first order in dt");
   ctx.check_close("sharp volume kept, n = 32, t = 1", 0.0, grids[1].drift, {0.005, 0.0},
                   "issue 6: volume drift under 0.5 % (held by the volume constraint, which put back " + pc(grids[1].put_back) + ")");
+  mobility_effect(ctx, t_end, cfls, sweep[0], g0);
   resolved_interface(ctx, t_end);
 }
 
