@@ -214,9 +214,10 @@ void run(SceneContext& ctx) {
       "by the difference of curvatures; a width tied to the grid (eps = 1.5 or 2 dr) keeps that error, whose size in "
       "cell units does not fall, while the diffuse-interface error, O(eps) and of the other sign here, does. So at a "
       "tied width the error grows under refinement, and the tied eps = 2 dr series converges to a value below "
-      "Young-Laplace. A sessile cap on a sphere (probed outside the report: an exact spherical cap, P = 2 / R_cap) "
-      "shows the same at 30 deg with eps = 1.5 dr: -11.0 / -8.1 / -7.2 / -5.8 % on 24 / 36 / 54 / 81 columns (-4.8 / "
-      "-3.1 / -2.3 % at 60 deg), so the grid error of a thin interface is larger at small contact angles. ",
+      "Young-Laplace. A sessile cap on a sphere (probed outside the report: an exact spherical cap, P = 2 / R_cap, "
+      "which has no neck to amplify the error) is -11.0 / -8.1 / -7.2 / -5.8 % low at 30 deg with eps = 1.5 dr on 24 "
+      "/ 36 / 54 / 81 columns, and -4.8 / -3.1 / -2.3 % at 60 deg: at a tied width its error falls, but slowly, and "
+      "it is larger at small contact angles. ",
       GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
