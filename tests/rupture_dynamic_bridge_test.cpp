@@ -79,6 +79,9 @@ TEST(DynamicBridge, StaticBridgeKeepsTheYoungLaplaceEquilibrium) {
   const FlowState st = b.state();
   EXPECT_NEAR(st.liquid_pressure, eq.pressure, 0.03 * eq.pressure);  // 3 %: the eps / neck = 0.07 interface
   EXPECT_NEAR(st.neck_radius, neck, 0.03 * neck);
+  // 1.5 %: 2 pi r_neck sigma dominates the force, and the discrete surface tension is 0.8 % low at
+  // eps = 1.5 dr (discrete_interface_tension); the rest is the neck's and the pressure's share.
+  EXPECT_NEAR(b.midplane_force(), eq.force, 0.015 * eq.force);
 }
 
 // Without the volume constraint the scheme conserves integral (1 + phi) / 2 exactly on the

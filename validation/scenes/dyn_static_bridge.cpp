@@ -23,11 +23,12 @@ struct Case {
 };
 
 struct Held {
-  double pressure, neck, neck_z, max_speed, drift;
+  double pressure, neck, neck_z, max_speed, drift, force;
+  FlowSnapshot last;  // the fields at the end
 };
 
 // Hold the bridge still for t = 0.15 (R / v with Ca = 0.01: about 15 capillary-viscous times
-// mu R / sigma) and average the liquid pressure over the second half.
+// mu R / sigma) and average the liquid pressure and the midplane force over the second half.
 Held hold(const Case& k, int nr, double cahn = GridParams{}.cahn) {
   FlowParams f;
   f.ca = 1e-2;
@@ -40,20 +41,21 @@ Held hold(const Case& k, int nr, double cahn = GridParams{}.cahn) {
   g.cahn = cahn;
   DynamicBridge b(sphere_bridge_case(0.1, wp::core::deg_to_rad(k.ti), wp::core::deg_to_rad(k.tj), 0.4, f, g));
   const double v0 = b.state().sharp_volume, t_end = 0.15;
-  double sum = 0.0, weight = 0.0;
+  double sum = 0.0, force = 0.0, weight = 0.0;
   while (b.state().time < t_end) {
     b.step(t_end);
-    if (b.state().time > 0.5 * t_end) sum += b.state().liquid_pressure * b.dt(), weight += b.dt();
+    if (b.state().time > 0.5 * t_end)
+      sum += b.state().liquid_pressure * b.dt(), force += b.midplane_force() * b.dt(), weight += b.dt();
   }
   const FlowState s = b.state();
-  return {sum / weight, s.neck_radius, s.neck_z, s.max_speed, s.sharp_volume / v0 - 1.0};
+  return {sum / weight, s.neck_radius, s.neck_z, s.max_speed, s.sharp_volume / v0 - 1.0, force / weight, b.snapshot()};
 }
 
 // The exact meniscus at S = 0.4 for volume V: the liquid pressure at the neck, the neck radius and
 // its z. The Young-Laplace P is at sphere i's tip (z = -S/2) and the mean curvature at the neck is
-// P + Bo z (gravity along +z).
+// P + Bo z (gravity along +z); force: the axial force on sphere i toward j.
 struct Meniscus {
-  double pressure, neck, neck_z;
+  double pressure, neck, neck_z, force;
 };
 Meniscus meniscus(const Case& k, double volume) {
   const YoungLaplaceBridge yl(angles(volume, k.ti, k.tj, k.bond));
@@ -61,7 +63,29 @@ Meniscus meniscus(const Case& k, double volume) {
   const Profile prof = yl.profile(eq, 2001);
   const auto it = std::min_element(prof.r.begin(), prof.r.end());
   const double neck_z = prof.z[static_cast<std::size_t>(it - prof.r.begin())] - 0.2;
-  return {eq.pressure + k.bond * (neck_z + 0.2), *it, neck_z};
+  return {eq.pressure + k.bond * (neck_z + 0.2), *it, neck_z, eq.force};
+}
+
+// The largest |r - r_exact(z)| / r_exact(z) of the phi = 0 contour over the grid rows, against the
+// exact meniscus at S = 0.4 (its profile's z from sphere i's tip, so z = z_profile - 0.2); rows that
+// cross outside the meniscus's z range (beside the contact lines) are left out.
+double profile_error(const FlowSnapshot& s, const Case& k) {
+  const YoungLaplaceBridge yl(angles(0.1, k.ti, k.tj, k.bond));
+  const Profile prof = yl.profile(yl.equilibrium(0.4), 2001);
+  double worst = 0.0;
+  for (int j = 0; j < s.nz; ++j) {
+    const auto c = ladder::row_crossing_point(s, j);
+    if (!c) continue;
+    const double z = c->second + 0.2;
+    for (std::size_t m = 1; m < prof.z.size(); ++m)
+      if ((prof.z[m - 1] - z) * (prof.z[m] - z) <= 0.0 && prof.z[m] != prof.z[m - 1]) {
+        const double r =
+            prof.r[m - 1] + (z - prof.z[m - 1]) / (prof.z[m] - prof.z[m - 1]) * (prof.r[m] - prof.r[m - 1]);
+        worst = std::max(worst, std::abs(c->first / r - 1.0));
+        break;
+      }
+  }
+  return worst;
 }
 
 // The pressure of the exact meniscus whose neck has radius `neck` (linear between `a`, the meniscus
@@ -159,22 +183,29 @@ void run(SceneContext& ctx) {
     const Meniscus exact = meniscus(k, 0.1);
     const double neck = exact.neck, neck_z = exact.neck_z, p_neck = exact.pressure;
     amplification.push_back((1.0 / neck + std::abs(p_neck - 1.0 / neck)) / p_neck);
-    std::vector<double> ep, en, sp, dv;
+    std::vector<double> ep, en, ef, eprof, sp, dv;
     Held last{};
     for (int n : grids) {
       last = hold(k, n);
       ep.push_back(std::abs(last.pressure / p_neck - 1.0));
       en.push_back(std::abs(last.neck / neck - 1.0));
+      ef.push_back(std::abs(last.force / exact.force - 1.0));
+      eprof.push_back(profile_error(last.last, k));
       sp.push_back(last.max_speed * 1e-2);  // spurious-current capillary number Ca |u|
       dv.push_back(last.drift);
     }
     const std::string name = fmt::format("theta {:.0f}/{:.0f} Bo {}", k.ti, k.tj, k.bond);
     cols.push_back({"pressure error " + name + " (-)", ep});
     cols.push_back({"neck error " + name + " (-)", en});
+    cols.push_back({"force error " + name + " (-)", ef});
+    cols.push_back({"profile error " + name + " (-)", eprof});
     cols.push_back({"Ca_spurious " + name + " (-)", sp});
     cols.push_back({"sharp volume drift " + name + " (-)", dv});
     fig.series.push_back({"pressure " + name, "dyn-static-bridge.csv", "dr (R)", "pressure error " + name + " (-)", "line"});
     fig.series.push_back({"neck " + name, "dyn-static-bridge.csv", "dr (R)", "neck error " + name + " (-)", "dashed"});
+    if (k.bond == 0.0)
+      fig.series.push_back(
+          {"force " + name, "dyn-static-bridge.csv", "dr (R)", "force error " + name + " (-)", "points"});
     // Tolerances: the pressure and neck carry an O(eps) diffuse-interface error; 3 % is eps / neck
     // at eps = dr on the finest default grid (dr = 0.015, neck ~ 0.23) times 0.5, kept when the
     // default width became 1.5 dr.
@@ -184,6 +215,13 @@ void run(SceneContext& ctx) {
         "(not loosened for the default 1.5 dr)");
     ctx.check_close("neck radius, " + name + ", finest grid", neck, last.neck, wp::core::Tolerance{0.0, 0.03},
                     "as for the pressure");
+    ctx.check_close(
+        "profile: largest |r / r_exact(z) - 1| of the phi = 0 contour over the rows, " + name + ", finest grid", 0.0,
+        eprof.back(), wp::core::Tolerance{0.03, 0.0}, "as for the pressure");
+    // With gravity the midplane carries the weight of the liquid beyond it too: not the force on a sphere.
+    if (k.bond == 0.0)
+      ctx.check_close("axial force on the spheres (midplane stress), " + name + ", finest grid", exact.force,
+                      last.force, wp::core::Tolerance{0.0, 0.03}, "as for the pressure");
     if (k.ti != k.tj || k.bond != 0.0)
       ctx.check_close("neck position z, " + name, neck_z, last.neck_z, wp::core::Tolerance{0.8 / grids.back(), 0.0},
                       "one radial cell: the neck is located at a cell centre on the axis");
@@ -191,11 +229,13 @@ void run(SceneContext& ctx) {
     own_neck.push_back(last.pressure / p_own - 1.0);
     got += fmt::format(
         "{}: Young-Laplace P at the neck {:.4f}, neck {:.4f} at z = {:+.4f}; finest grid {:.4f}, {:.4f} at z = "
-        "{:+.4f} (the exact meniscus with that neck has P = {:.4f}: {}); errors in P {} on dr = {}; spurious "
-        "currents Ca |u| = {:.1e} .. {:.1e}; sharp volume drift {:+.2f} % .. {:+.2f} %. ",
+        "{:+.4f} (the exact meniscus with that neck has P = {:.4f}: {}); errors in P {} on dr = {}; axial force "
+        "{:.4f} against Young-Laplace {:.4f} (errors {}); profile errors {}; spurious currents Ca |u| = {:.1e} .. "
+        "{:.1e}; sharp volume drift {:+.2f} % .. {:+.2f} %. ",
         name, p_neck, neck, neck_z, last.pressure, last.neck, last.neck_z, p_own, pc(last.pressure / p_own - 1.0),
-        f3_list(ep), fmt::format("{:.4f}", fmt::join(h, " / ")), sp.front(), sp.back(), 100 * dv.front(),
-        100 * dv.back());
+        f3_list(ep), fmt::format("{:.4f}", fmt::join(h, " / ")), last.force, exact.force,
+        fmt::format("{:.4f}", fmt::join(ef, " / ")), fmt::format("{:.4f}", fmt::join(eprof, " / ")), sp.front(),
+        sp.back(), 100 * dv.front(), 100 * dv.back());
   }
   got += profile_resolution(ctx);
   const auto [own_lo, own_hi] = std::minmax_element(own_neck.begin(), own_neck.end());
@@ -221,7 +261,9 @@ void run(SceneContext& ctx) {
       GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
-  ctx.thesis_states("Not in the thesis: the dynamic model must hold an equilibrium bridge still (ladder rung 4 of issue 6).");
+  ctx.thesis_states(
+      "Not in the thesis: the dynamic model must hold an equilibrium bridge still (ladder rung 4 of issue 6): "
+      "profile, pressure and force against the exact Young-Laplace model.");
   ctx.we_got(got);
 }
 const SceneInfo kInfo{"dyn-static-bridge", "Dynamic solver, rung 4: a static bridge against Young-Laplace", "4.5 (solver verification)"};

@@ -674,6 +674,29 @@ struct DynamicBridge::Impl {
     return std::clamp(0.5 + d / std::sqrt(g.area()[k]), 0.0, 1.0);
   }
 
+  // e = lambda (f(phi) / eps^2 + |grad phi|^2 / 2), f = (phi^2 - 1)^2 / 4, split as the discrete energy
+  // is: f at the cells and the r-gradient on the r-faces of the two rows either side (compact
+  // differences: a central one over two cells misses some 5 % of the gradient energy of a 1.5-cell
+  // interface), the z-gradient across the face. For walls symmetric about z = 0 the face row is the
+  // plane z = 0. Per radian, times 2 pi; the sign makes a pull positive.
+  double midplane_force() const {
+    const int jf = g.nz() / 2, nr = g.nr();
+    auto f = [&](double ph) { return 0.25 * (ph * ph - 1.0) * (ph * ph - 1.0) / (eps * eps); };
+    double force = 0.0;
+    for (int i = 0; i < nr; ++i) {
+      const auto P = idx(i, jf - 1), N = idx(i, jf);
+      const double gz = (phi[N] - phi[P]) / (g.zc()[N] - g.zc()[P]);
+      const double szz = lambda * (0.5 * (f(phi[P]) + f(phi[N])) - 0.5 * gz * gz) - 0.5 * (p[P] + p[N]);
+      force += szz * g.sz(i, jf).z;
+      if (i + 1 < nr) {
+        const double lo = (phi[idx(i + 1, jf - 1)] - phi[P]) / g.dr(), up = (phi[idx(i + 1, jf)] - phi[N]) / g.dr();
+        force += 0.25 * lambda * (lo * lo + up * up) * g.node_r(i + 1) *
+                 g.dr();  // the mean of the two rows' 0.5 lambda phi_r^2
+      }
+    }
+    return 2.0 * pi * force;
+  }
+
   FlowState state() const {
     FlowState s;
     s.time = time;
@@ -723,6 +746,7 @@ DynamicBridge& DynamicBridge::operator=(DynamicBridge&&) noexcept = default;
 void DynamicBridge::step(double t_max) { impl_->step(t_max); }
 FlowState DynamicBridge::state() const { return impl_->state(); }
 double DynamicBridge::dt() const { return impl_->dt_last; }
+double DynamicBridge::midplane_force() const { return impl_->midplane_force(); }
 int DynamicBridge::cells() const { return impl_->g.nr() * impl_->g.nz(); }
 // Liquid, then gas, then liquid again up the axis; a mirror plane reflects the column, so a cut on
 // the plane itself (gas there, liquid beyond it) counts too.
