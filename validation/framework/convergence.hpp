@@ -13,6 +13,11 @@ struct Convergence {
   double gci = 0.0;       // |limit - f2| * 1.25 / |f2|; 0 if not monotone
 };
 
+// The extrapolated value from the two finest solutions f1, f2 for a given order of convergence.
+inline double richardson_limit(double f1, double f2, double ratio, double order) {
+  return f2 + (f2 - f1) / (std::pow(ratio, order) - 1.0);
+}
+
 // f0, f1, f2 from the coarsest to the finest grid.
 inline Convergence richardson(double f0, double f1, double f2, double ratio) {
   Convergence c;

@@ -122,8 +122,8 @@ std::string ordered_limit(SceneContext& ctx, const Case& k) {
   }
   // eps -> 0: Richardson with the formal orders 1 and 2 and with the observed order bracket the limit.
   const Convergence e = richardson(limits[0], limits[1], limits[2], 1.5);
-  auto extrapolated = [&](double order) { return limits[2] + (limits[2] - limits[1]) / (std::pow(1.5, order) - 1.0); };
-  std::vector<double> ends{extrapolated(1.0), extrapolated(2.0)};
+  std::vector<double> ends{richardson_limit(limits[1], limits[2], 1.5, 1.0),
+                           richardson_limit(limits[1], limits[2], 1.5, 2.0)};
   if (e.monotone) ends.push_back(e.limit);
   const double margin = grid_gci[2] * std::abs(limits[2]);
   const double lo = *std::min_element(ends.begin(), ends.end()) - margin,

@@ -677,8 +677,8 @@ struct DynamicBridge::Impl {
   // e = lambda (f(phi) / eps^2 + |grad phi|^2 / 2), f = (phi^2 - 1)^2 / 4, split as the discrete energy
   // is: f at the cells and the r-gradient on the r-faces of the two rows either side (compact
   // differences: a central one over two cells misses some 5 % of the gradient energy of a 1.5-cell
-  // interface), the z-gradient across the face. For walls symmetric about z = 0 the face row is the
-  // plane z = 0. Per radian, times 2 pi; the sign makes a pull positive.
+  // interface), the z-gradient across the face. The face row is taken as level (the plane z = 0 for
+  // walls symmetric about it and an even nz). Per radian, times 2 pi; the sign makes a pull positive.
   double midplane_force() const {
     const int jf = g.nz() / 2, nr = g.nr();
     auto f = [&](double ph) { return 0.25 * (ph * ph - 1.0) * (ph * ph - 1.0) / (eps * eps); };
@@ -690,8 +690,8 @@ struct DynamicBridge::Impl {
       force += szz * g.sz(i, jf).z;
       if (i + 1 < nr) {
         const double lo = (phi[idx(i + 1, jf - 1)] - phi[P]) / g.dr(), up = (phi[idx(i + 1, jf)] - phi[N]) / g.dr();
-        force += 0.25 * lambda * (lo * lo + up * up) * g.node_r(i + 1) *
-                 g.dr();  // the mean of the two rows' 0.5 lambda phi_r^2
+        // the mean of the two rows' lambda phi_r^2 / 2 on the r-face
+        force += 0.25 * lambda * (lo * lo + up * up) * g.node_r(i + 1) * g.dr();
       }
     }
     return 2.0 * pi * force;

@@ -156,7 +156,8 @@ public:
   bool ruptured() const;
   double dt() const;  // the last step's size
   int cells() const;
-  // The axial force across the grid's middle face row (j = nz / 2), / (sigma R), > 0 pulling the
+  // The axial force across the grid's middle face row (j = nz / 2; level, so the plane z = 0, for walls
+  // symmetric about it and an even nz), / (sigma R), > 0 pulling the
   // walls together: the flux of the diffuse interface's total stress (e - p) I - lambda grad phi grad phi,
   // whose divergence is the force -grad p + mu_c grad phi. At rest it is the force the bridge exerts on each
   // sphere (the gorge method of the quasi-static model: 2 pi r_neck - pi r_neck^2 P at a sharp neck).
