@@ -53,9 +53,10 @@ Held hold(const Case& k, int nr, double cahn = GridParams{}.cahn) {
 
 // The exact meniscus at S = 0.4 for volume V: the liquid pressure at the neck, the neck radius and
 // its z. The Young-Laplace P is at sphere i's tip (z = -S/2) and the mean curvature at the neck is
-// P + Bo z (gravity along +z); force: the axial force on sphere i toward j.
+// P + Bo z (gravity along +z); force: the axial force on sphere i toward j; profile: its meridian.
 struct Meniscus {
   double pressure, neck, neck_z, force;
+  Profile profile;
 };
 Meniscus meniscus(const Case& k, double volume) {
   const YoungLaplaceBridge yl(angles(volume, k.ti, k.tj, k.bond));
@@ -63,15 +64,13 @@ Meniscus meniscus(const Case& k, double volume) {
   const Profile prof = yl.profile(eq, 2001);
   const auto it = std::min_element(prof.r.begin(), prof.r.end());
   const double neck_z = prof.z[static_cast<std::size_t>(it - prof.r.begin())] - 0.2;
-  return {eq.pressure + k.bond * (neck_z + 0.2), *it, neck_z, eq.force};
+  return {eq.pressure + k.bond * (neck_z + 0.2), *it, neck_z, eq.force, prof};
 }
 
 // The largest |r - r_exact(z)| / r_exact(z) of the phi = 0 contour over the grid rows, against the
 // exact meniscus at S = 0.4 (its profile's z from sphere i's tip, so z = z_profile - 0.2); rows that
 // cross outside the meniscus's z range (beside the contact lines) are left out.
-double profile_error(const FlowSnapshot& s, const Case& k) {
-  const YoungLaplaceBridge yl(angles(0.1, k.ti, k.tj, k.bond));
-  const Profile prof = yl.profile(yl.equilibrium(0.4), 2001);
+double profile_error(const FlowSnapshot& s, const Profile& prof) {
   double worst = 0.0;
   for (int j = 0; j < s.nz; ++j) {
     const auto c = ladder::row_crossing_point(s, j);
@@ -190,7 +189,7 @@ void run(SceneContext& ctx) {
       ep.push_back(std::abs(last.pressure / p_neck - 1.0));
       en.push_back(std::abs(last.neck / neck - 1.0));
       ef.push_back(std::abs(last.force / exact.force - 1.0));
-      eprof.push_back(profile_error(last.last, k));
+      eprof.push_back(profile_error(last.last, exact.profile));
       sp.push_back(last.max_speed * 1e-2);  // spurious-current capillary number Ca |u|
       dv.push_back(last.drift);
     }

@@ -25,6 +25,10 @@ using namespace wp::rupture::dynamic;
 using ladder::Run;
 using ladder::stretch;
 
+// Table 4-6, case 6 (V = 0.1, theta 30/50, FLUENT, intermediate grid) at Ca = 1e-3: S* and the
+// liquid fraction on the 50 deg sphere.
+constexpr double kTable46S = 0.560, kTable46TFj = 0.049;
+
 void slow_stretching(SceneContext& ctx) {
   const std::vector<double> cas{0.01, 0.003, 1e-3, 3e-4, 1e-4};  // [2]: Table 4-6's Ca = 1e-3
   const int nr = ctx.full() ? 48 : 32, finer = 3 * nr / 2;       // finer: the grid refined by 1.5, eps tied to dr
@@ -71,15 +75,18 @@ void slow_stretching(SceneContext& ctx) {
     } else {
       // Unequal angles: past the fold the bridge collapses dynamically at any Ca, so the split
       // at the fold's neck is not the low-Ca limit; the thesis's own Navier-Stokes runs are the reference.
-      ctx.check_close("S* at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6, intermediate grid), " + name,
-                      0.560, s[2], wp::core::Tolerance{0.0, 0.01}, "1 %: the thesis's coarse-to-fine spread (0.557 / 0.560 / 0.562)");
-      ctx.check_close("TF of sphere j at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6), " + name, 0.049,
-                      1.0 - tf[2], wp::core::Tolerance{0.02, 0.0}, "0.02: the thesis's plotting precision of TF (Figs. 4-22..4-26)");
+      ctx.check_close(
+          "S* at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6, intermediate grid), " + name,
+          kTable46S, s[2], wp::core::Tolerance{0.0, 0.01},
+          "1 %: the thesis's coarse-to-fine spread (0.557 / 0.560 / 0.562)");
+      ctx.check_close("TF of sphere j at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6), " + name,
+                      kTable46TFj, 1.0 - tf[2], wp::core::Tolerance{0.02, 0.0},
+                      "0.02: the thesis's plotting precision of TF (Figs. 4-22..4-26)");
       const DynamicRupture fine = stretch(ti, tj, cas[2], finer, qs.rupture_distance).r;
       const double sf = fine.rupture_distance;
-      const std::string where = (s[2] - 0.560) * (sf - 0.560) < 0.0 ? "between the two grids'"
-                                : sf > 0.560                        ? "below both grids'"
-                                                                    : "above both grids'";
+      const std::string where = (s[2] - kTable46S) * (sf - kTable46S) < 0.0 ? "between the two grids'"
+                                : sf > kTable46S                            ? "below both grids'"
+                                                                            : "above both grids'";
       refined = fmt::format(
           "On {} x {} cells at Ca = {}: S* {:.4f}, TF_j {:.3f} (Table 4-6: 0.560, 0.049): the thesis's S* lies {}, "
           "and with eps tied to dr S* grows with the grid (dyn-grid-study). ",
