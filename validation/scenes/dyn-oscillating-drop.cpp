@@ -70,6 +70,9 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
   return r;
 }
 
+// First-order extrapolation to dt -> 0 from a rate at a step and at half that step.
+double to_zero_step(double at_step, double at_half_step) { return 2.0 * at_half_step - at_step; }
+
 double eps_a(int n) { return GridParams{}.cahn / (n * kRadius); }  // eps / a at the default width (dr = R / n)
 
 std::string name(const OscRun& r) { return fmt::format("n{}-cfl{}", r.n, r.cfl); }
@@ -128,7 +131,7 @@ void mobility_effect(SceneContext& ctx, double t_end, const std::vector<double>&
   std::vector<double> gammas;
   for (const auto& r : small) gammas.push_back(r.fit.gamma / g);
   const std::size_t last = small.size() - 1;
-  const double gs = 2.0 * small[last].fit.gamma - small[last - 1].fit.gamma;
+  const double gs = to_zero_step(small[last - 1].fit.gamma, small[last].fit.gamma);
   ctx.write_csv("mobility.csv",
                 {{"l_d (R)", {kSmall, kLarge}},
                  {"gamma / gamma_Lamb at cfl 0.25 (-)", {small[0].fit.gamma / g, large.fit.gamma / g}},
@@ -206,7 +209,7 @@ void run(SceneContext& ctx) {
   // first-order extrapolation in the time step from the two smallest, and the observed order
   const std::size_t last = sweep.size() - 1;
   const auto &s1 = sweep[last - 2], &s2 = sweep[last - 1], &s3 = sweep[last];
-  const double g0 = 2.0 * s3.fit.gamma - s2.fit.gamma, w0 = 2.0 * s3.fit.omega - s2.fit.omega;
+  const double g0 = to_zero_step(s2.fit.gamma, s3.fit.gamma), w0 = to_zero_step(s2.fit.omega, s3.fit.omega);
   const double order = std::log2((s1.fit.gamma - s2.fit.gamma) / (s2.fit.gamma - s3.fit.gamma));
   ctx.thesis_states(
       fmt::format("Issue 6, ladder rung 2: the n = 2 mode of a drop oscillates at Rayleigh's frequency omega^2 = 24 "
