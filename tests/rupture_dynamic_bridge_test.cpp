@@ -66,18 +66,19 @@ TEST(DynamicBridge, StaticDropHasTheLaplacePressure) {
 }
 
 // Rung 4 (coarse): a bridge started from the exact equilibrium at S = 0.4, walls held still, keeps
-// the Young-Laplace pressure and neck (measured on 24 cells after t = 0.15: -2.2 % and +0.6 %; the
-// pressure is 9-12 % low on finer grids: see the dyn-static-bridge scene).
+// the Young-Laplace pressure, neck and force after t = 0.15 on 36 cells (measured +1.5 %, the
+// force -0.6 %). Not 24 cells: there eps = 0.05 R and the diffuse interface's own error, the
+// grid-converged pressure at that width, is +3.4 % (dyn-static-bridge's limits in order).
 TEST(DynamicBridge, StaticBridgeKeepsTheYoungLaplaceEquilibrium) {
   BridgeParams bp = symmetric_bridge(0.1, pi / 6);
   const YoungLaplaceBridge yl(bp);
   const BridgeState eq = yl.equilibrium(0.4);
   const Profile prof = yl.profile(eq, 401);
   const double neck = *std::min_element(prof.r.begin(), prof.r.end());
-  DynamicBridge b(sphere_bridge(24, 0.0, 1e-2));
-  for (int s = 0; s < 200; ++s) b.step();
+  DynamicBridge b(sphere_bridge(36, 0.0, 1e-2));
+  while (b.state().time < 0.15) b.step(0.15);
   const FlowState st = b.state();
-  EXPECT_NEAR(st.liquid_pressure, eq.pressure, 0.03 * eq.pressure);  // 3 %: the eps / neck = 0.07 interface
+  EXPECT_NEAR(st.liquid_pressure, eq.pressure, 0.03 * eq.pressure);  // 3 %: about eps / neck (0.05 here)
   EXPECT_NEAR(st.neck_radius, neck, 0.03 * neck);
   // 1.5 %: 2 pi r_neck sigma dominates the force, and the discrete surface tension is 0.8 % low at
   // eps = 1.5 dr (discrete_interface_tension); the rest is the neck's and the pressure's share.

@@ -177,37 +177,65 @@ struct DynamicBridge::Impl {
   }
 
   // Phase field: the wetting condition n . grad phi = -cos(theta) (1 - phi^2) / (sqrt(2) eps)
-  // (n into the fluid) sets the wall ghosts; symmetry planes are theta = 90 deg.
+  // (n into the fluid, phi of the wall cell) sets the wall ghosts; symmetry planes are theta = 90 deg.
+  // n . grad phi is the wall face's gradient as the fluxes take it (grad_zface: its along-row difference is
+  // the mean of the wall row's and the ghost row's), so on a sloped wall (n_r != 0) each ghost depends on its
+  // neighbours': a tridiagonal system along the row. (Taking the wall row's difference alone, as before,
+  // applied a different angle than asked: a 30 deg cap on a sphere 9 % under its Laplace pressure, 6.7 %
+  // with the system, 81 columns; on a plate the two are the same.)
   void fill_phi_ghosts() {
     const int nr = g.nr(), nz = g.nz();
     for (int j = 0; j < nz; ++j) {
       phi[idx(-1, j)] = phi[idx(0, j)];
       phi[idx(nr, j)] = phi[idx(nr - 1, j)];
     }
+    std::vector<double> lo(static_cast<std::size_t>(nr)), up(lo.size()), rhs(lo.size());
     for (int side = 0; side < 2; ++side) {
       const Wall& w = side == 0 ? c.lower : c.upper;
       const int jf = side == 0 ? 0 : nz - 1, jg = side == 0 ? -1 : nz, jface = side == 0 ? 0 : nz;
       const double cos_t = w.kind == WallKind::symmetry ? 0.0 : std::cos(w.contact_angle);
+      const double sgn = side == 0 ? 1.0 : -1.0;  // the fluid lies along +j (lower wall) or -j (upper)
       for (int i = 0; i < nr; ++i) {
         const double pw = phi[idx(i, jf)];
-        const double target = -cos_t * (1.0 - pw * pw) / (std::sqrt(2.0) * eps);
+        const double want = sgn * -cos_t * (1.0 - pw * pw) / (std::sqrt(2.0) * eps);  // the +j derivative
         const Vec2 S = g.sz(i, jface);
-        const double len = std::hypot(S.r, S.z);
-        // unit normal along +j; for the upper wall the fluid side is -j
-        const double nr_ = S.r / len, nz_ = S.z / len, sgn = side == 0 ? 1.0 : -1.0;
-        const double f_xi = 0.5 * (phi[idx(i + 1, jf)] - phi[idx(i - 1, jf)]);
-        const double z_xi = 0.5 * (g.zc()[idx(i + 1, jf)] - g.zc()[idx(i - 1, jf)]);
+        const double len = std::hypot(S.r, S.z), nr_ = S.r / len, nz_ = S.z / len;
+        auto row_mean = [&](const Field& f, int di) { return 0.5 * (f[idx(i + di, jf)] + f[idx(i + di, jg)]); };
+        const double z_xi = 0.5 * (row_mean(g.zc(), 1) - row_mean(g.zc(), -1));
         const double z_eta = g.zc()[idx(i, side == 0 ? 0 : nz)] - g.zc()[idx(i, side == 0 ? -1 : nz - 1)];
-        // +j normal derivative = n_r (f_xi - g_z z_xi) / dr + n_z g_z with g_z = f_eta / z_eta
-        const double want = sgn * target;
-        const double f_eta = (want - nr_ * f_xi / g.dr()) * z_eta / (nz_ - nr_ * z_xi / g.dr());
-        phi[idx(i, jg)] = side == 0 ? pw - f_eta : pw + f_eta;
+        // +j derivative = n_r (f_xi - f_eta z_xi / z_eta) / dr + n_z f_eta / z_eta, f_eta = phi(j) - phi(j - 1)
+        // across the face, f_xi = (wall row + ghost row) / 4 differenced over i +- 1
+        const double f_xi_wall = 0.25 * (phi[idx(i + 1, jf)] - phi[idx(i - 1, jf)]);
+        const double f_eta = (want - nr_ * f_xi_wall / g.dr()) * z_eta / (nz_ - nr_ * z_xi / g.dr());
+        const double k = -sgn * nr_ / (4.0 * g.dr()) * z_eta / (nz_ - nr_ * z_xi / g.dr());
+        // ghost_i + k (ghost_{i+1} - ghost_{i-1}) = rhs_i, the ghosts beyond the row mirrored
+        rhs[static_cast<std::size_t>(i)] = side == 0 ? pw - f_eta : pw + f_eta;
+        lo[static_cast<std::size_t>(i)] = -k, up[static_cast<std::size_t>(i)] = k;
       }
+      solve_ghost_row(lo, up, rhs);
+      for (int i = 0; i < nr; ++i) phi[idx(i, jg)] = rhs[static_cast<std::size_t>(i)];
     }
     for (int j : {-1, nz}) {
       phi[idx(-1, j)] = phi[idx(0, j)];
       phi[idx(nr, j)] = phi[idx(nr - 1, j)];
     }
+  }
+
+  // x_i + lo_i x_{i-1} + up_i x_{i+1} = d_i with x_{-1} = x_0, x_n = x_{n-1} (Thomas; |lo|, |up| << 1 / 2).
+  // x is returned in d. Without coupling (a plate, a mirror) x = d exactly.
+  static void solve_ghost_row(const std::vector<double>& lo, const std::vector<double>& up, std::vector<double>& d) {
+    const std::size_t n = d.size();
+    std::vector<double> diag(n, 1.0), upper = up;
+    diag[0] += lo[0];
+    diag[n - 1] += up[n - 1];
+    upper[n - 1] = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+      const double m = lo[i] / diag[i - 1];
+      diag[i] -= m * upper[i - 1];
+      d[i] -= m * d[i - 1];
+    }
+    d[n - 1] /= diag[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) d[i] = (d[i] - upper[i] * d[i + 1]) / diag[i];
   }
 
   // ---- finite-volume operators ----
