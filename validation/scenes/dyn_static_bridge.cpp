@@ -115,9 +115,11 @@ std::string ordered_limit(SceneContext& ctx, const Case& k) {
         "> 1", g.q, g.monotone, "Richardson extrapolation needs monotone convergence");
     widths.push_back(eps), limits.push_back(g.limit), grid_gci.push_back(g.gci);
     series += fmt::format(
-        "eps = {:.4f} R: P = {:.4f} / {:.4f} / {:.4f} on {} / {} / {} columns (observed order {:.2f}, grid-converged "
-        "P = {:.4f}, GCI {:.2f} %); ",
-        eps, p[0], p[1], p[2], grids[0], grids[1], grids[2], g.order, g.limit, 100 * g.gci);
+        "eps = {:.4f} R: P = {:.4f} / {:.4f} / {:.4f} on {} / {} / {} columns ({}); ", eps, p[0], p[1], p[2], grids[0],
+        grids[1], grids[2],
+        g.monotone ? fmt::format("observed order {:.2f}, grid-converged P = {:.4f}, GCI {:.2f} %", g.order, g.limit,
+                                 100 * g.gci)
+                   : std::string("not monotone: the finest grid's P is taken"));
   }
   // eps -> 0: Richardson with the formal orders 1 and 2 and with the observed order bracket the limit.
   const Convergence e = richardson(limits[0], limits[1], limits[2], 1.5);
@@ -165,6 +167,80 @@ std::string profile_resolution(SceneContext& ctx) {
              p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
              fmt::format("{:.4f}", fmt::join(p2, " / ")), c.q, c.order, c.limit, 100.0 * c.gci) +
          ordered_limit(ctx, k) + ordered_limit(ctx, Case{20, 40, 0.0});
+}
+
+// A sessile cap on sphere i: a spherical cap of radius a meeting the unit sphere at theta (its centre a
+// distance d = sqrt(1 + a^2 - 2 a cos theta) from the sphere's), exact at rest with P = 2 / a. The liquid
+// volume outside the sphere: the cap's sphere less the lens the two spheres share.
+double cap_volume(double a, double theta) {
+  const double d = std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
+  const double lens = wp::core::pi * std::pow(1.0 + a - d, 2) * (d * d + 2.0 * d * a - 3.0 * a * a + 2.0 * d + 6.0 * a - 3.0) /
+                      (12.0 * d);
+  return 4.0 / 3.0 * wp::core::pi * a * a * a - lens;
+}
+
+// The cap's radius for a volume (bisection; the volume grows with a).
+double cap_radius(double volume, double theta) {
+  double lo = 0.01, hi = 2.0;
+  for (int it = 0; it < 100; ++it) (cap_volume(0.5 * (lo + hi), theta) < volume ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
+// The cap of radius 0.45 at theta (deg) held for t = 0.15 under a mirror plane at z = 0.4 (gap 0.8), the
+// liquid pressure averaged over the second half against 2 / a of the cap with the sharp volume it has.
+double cap_pressure_error(double theta_deg, int nr, double cahn) {
+  FlowParams f;
+  f.ca = 1e-2;
+  f.we = dynamic::thesis::water_weber(f.ca);
+  f.speed = 0.0;
+  FlowCase c;
+  c.gap = 0.8;
+  c.flow = f;
+  c.grid.nr = nr;
+  c.grid.nz = 2 * nr / 3;
+  c.grid.cahn = cahn;
+  const double theta = wp::core::deg_to_rad(theta_deg), a = 0.45;
+  c.lower = {WallKind::sphere, theta};
+  c.upper = {WallKind::symmetry, wp::core::pi / 2};
+  c.liquid = sphere_drop(a, -0.4 - 1.0 + std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta)));
+  DynamicBridge b(c);
+  const double t_end = 0.15;
+  double sum = 0.0, weight = 0.0;
+  while (b.state().time < t_end) {
+    b.step(t_end);
+    if (b.state().time > 0.5 * t_end) sum += b.state().liquid_pressure * b.dt(), weight += b.dt();
+  }
+  return sum / weight * cap_radius(b.state().sharp_volume, theta) / 2.0 - 1.0;
+}
+
+// The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) at 30 / 60 /
+// 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the pressure
+// from), and at 30 deg with eps = 1.5 dr of 54 columns fixed as the grid is refined.
+std::string sessile_caps(SceneContext& ctx) {
+  const std::vector<int> grids{36, 54, 81};
+  std::vector<Column> cols{{"columns (-)", std::vector<double>(grids.begin(), grids.end())}};
+  std::string got = "Sessile caps on a sphere (radius 0.45, exact P = 2 / a), pressure errors on " +
+                    fmt::format("{}", fmt::join(grids, " / ")) + " columns: ";
+  for (double th : {30.0, 60.0, 90.0}) {
+    std::vector<double> e;
+    for (int n : grids) e.push_back(cap_pressure_error(th, n, GridParams{}.cahn));
+    cols.push_back({fmt::format("cap pressure error {:.0f} deg (-)", th), e});
+    ctx.check_close(fmt::format("sessile cap on a sphere, {:.0f} deg, finest grid: pressure", th), 0.0, e.back(),
+                    wp::core::Tolerance{0.03, 0.0}, "as for the bridge's pressure");
+    std::vector<double> in_pc;
+    for (double x : e) in_pc.push_back(100.0 * x);
+    got += fmt::format("{:.0f} deg {}; ", th, fmt::format("{:+.2f}", fmt::join(in_pc, " / ")));
+  }
+  const int n0 = grids[1];
+  const double cahn0 = GridParams{}.cahn;
+  std::vector<double> fixed;
+  for (double m : {1.0, 1.5, 2.25}) fixed.push_back(cap_pressure_error(30.0, static_cast<int>(std::lround(m * n0)), m * cahn0));
+  ctx.write_csv("dyn-static-bridge-caps.csv", cols);
+  return got + fmt::format(
+                   "(in %). At 30 deg with eps = {:.4f} R fixed on {} / {} / {} columns (eps / dr = 1.5, 2.25, "
+                   "3.375): {:+.2f} / {:+.2f} / {:+.2f} %. ",
+                   cahn0 * GridParams{}.r_out / n0, n0, std::lround(1.5 * n0), std::lround(2.25 * n0), 100 * fixed[0],
+                   100 * fixed[1], 100 * fixed[2]);
 }
 
 void run(SceneContext& ctx) {
@@ -237,26 +313,31 @@ void run(SceneContext& ctx) {
         sp.back(), 100 * dv.front(), 100 * dv.back());
   }
   got += profile_resolution(ctx);
+  got += sessile_caps(ctx);
   const auto [own_lo, own_hi] = std::minmax_element(own_neck.begin(), own_neck.end());
   const auto [amp_lo, amp_hi] = std::minmax_element(amplification.begin(), amplification.end());
   got += fmt::format(
-      "Finding: the neck is right on every grid; the pressure at the default eps = {} dr is low on the finest grid, "
-      "and its error grows as the grid is refined at a fixed eps / dr (the errors above). It is not the neck's: "
-      "against the exact meniscus that has the model's own neck, the pressure is still {} to {} off. At the neck P = "
-      "1 / r_neck + kappa_meridian is the difference of two curvatures, each {:.1f} to {:.1f} times P in size "
-      "(summed), so a relative error in the capillary pressure of the two is amplified that much; the drop and the "
-      "thread at this width are 1-4 % low (dyn-static-drop, dyn-interface-pinning). With eps = dr the pressure was "
-      "2-12 % low and erratic, from the lattice potential (dyn-interface-pinning). Finding: the model's "
-      "sharp-interface limit is the exact meniscus, once the two limits are taken in order (above): at a fixed eps "
-      "the pressure converges under grid refinement, and the grid-converged pressures tend to Young-Laplace as eps "
-      "falls. The error at the default width is the discretization error of an interface 1.5 cells wide, amplified "
-      "by the difference of curvatures; a width tied to the grid (eps = 1.5 or 2 dr) keeps that error, whose size in "
-      "cell units does not fall, while the diffuse-interface error, O(eps) and of the other sign here, does. So at a "
-      "tied width the error grows under refinement, and the tied eps = 2 dr series converges to a value below "
-      "Young-Laplace. A sessile cap on a sphere (probed outside the report: an exact spherical cap, P = 2 / R_cap, "
-      "which has no neck to amplify the error) is -11.0 / -8.1 / -7.2 / -5.8 % low at 30 deg with eps = 1.5 dr on 24 "
-      "/ 36 / 54 / 81 columns, and -4.8 / -3.1 / -2.3 % at 60 deg: at a tied width its error falls, but slowly, and "
-      "it is larger at small contact angles. ",
+      "Finding: the neck is right on every grid, and at the default eps = {} dr the pressure's error falls as the "
+      "grid is refined (the errors above). Against the exact meniscus that has the model's own neck, the pressure is "
+      "{} to {} off. At the neck P = 1 / r_neck + kappa_meridian is the difference of two curvatures, each {:.1f} to "
+      "{:.1f} times P in size (summed), so a relative error in the capillary pressure of the two is amplified that "
+      "much; the drop and the thread at this width are 1-4 % low (dyn-static-drop, dyn-interface-pinning). With eps "
+      "= dr the pressure was 2-12 % low and erratic, from the lattice potential (dyn-interface-pinning). Finding (a "
+      "correction at 3293d29): the wetting ghosts on the spheres were set from the wall row's difference along the "
+      "row, while the wall face's gradient in the fluxes takes the mean of the wall row's and the ghost row's. On a "
+      "sloped wall (n_r != 0) the condition applied was then not the one asked, by an amount that at a width tied to "
+      "the grid does not fall: the pressure's error grew under refinement (-0.5 / -1.8 / -3.0 % on 24 / 36 / 54 "
+      "columns for 30/30 at 1.5 dr, -4.7 % on 122), and a 30 deg cap on a sphere was 9 % low. The ghosts now solve "
+      "the condition as the fluxes see it (a tridiagonal system along each wall row; plates and mirror planes are "
+      "unchanged). The limits taken in order (above) still give the exact meniscus: at a fixed eps the pressure "
+      "converges under grid refinement, now by differences of 0-1.5 % that are not always monotone, and the "
+      "grid-converged pressures fall toward Young-Laplace as eps falls (the diffuse-interface error, O(eps), is "
+      "positive here). The tied eps = 2 dr series now falls toward Young-Laplace from above; its first-order "
+      "Richardson value undershoots, as the O(eps) and the grid errors mix. Not resolved: a cap at 30 deg on a "
+      "sphere is still 5-7 % low at a tied width and at eps / dr up to 3.4 (below), against 0.1-0.8 % on a plate "
+      "(probed outside the report: a 30 deg cap of radius 0.5 on a plate, 54 / 81 columns); at 90 deg the sphere's "
+      "cap is as close as a plate's. So the wetting condition on the curved wall still errs at small angles; the "
+      "cause is not found. ",
       GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
