@@ -334,10 +334,11 @@ void run(SceneContext& ctx) {
       "grid-converged pressures fall toward Young-Laplace as eps falls (the diffuse-interface error, O(eps), is "
       "positive here). The tied eps = 2 dr series now falls toward Young-Laplace from above; its first-order "
       "Richardson value undershoots, as the O(eps) and the grid errors mix. Not resolved: a cap at 30 deg on a "
-      "sphere is still 5-7 % low at a tied width and at eps / dr up to 3.4 (below), against 0.1-0.8 % on a plate "
+      "sphere is 6-7 % low at the tied width 1.5 dr, with no fall over 36-81 columns, against 0.1-0.8 % on a plate "
       "(probed outside the report: a 30 deg cap of radius 0.5 on a plate, 54 / 81 columns); at 90 deg the sphere's "
-      "cap is as close as a plate's. So the wetting condition on the curved wall still errs at small angles; the "
-      "cause is not found. ",
+      "cap is as close as a plate's. At a fixed eps its error falls as the grid is refined (above): the contact line "
+      "on the sloped wall at a small angle is under-resolved at 1.5 dr, and a width tied to the grid keeps that "
+      "error, as the bridge's pressure did before the correction. ",
       GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
