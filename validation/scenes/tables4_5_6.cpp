@@ -174,7 +174,7 @@ void tables_4_5_6(SceneContext& ctx) {
                 "size, ours by Cahn-Hilliard diffusion over l_d = 0.1 R)."
               : "The tables' S* is not between the two readings at Ca = 1e-2."));
   ctx.we_got("An intermediate We = 0.072 on 48 x 32 at Ca = 1e-2 gave S* 0.676 / 0.648 and TF_j 0.310 / 0.138 (probed "
-             "outside the report without the volume constraint: `wetparticles bridge-dynamic --volume 0.1 "
+             "outside the report before 3293d29, without the volume constraint: `wetparticles bridge-dynamic --volume 0.1 "
              "--contact-angles-deg 30,40 --ca 0.01 --we 0.072 --grid 48 --volume-constraint none`). The literal reading "
              "(We = 1.4e-5) is out of reach: the capillary-wave step limit costs 27 x the steps of We = 0.01, and the "
              "larger visco-capillary step of Galusinski & Vigneaux grew spurious velocities (about 150 v, probed).");
