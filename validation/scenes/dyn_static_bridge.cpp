@@ -219,28 +219,29 @@ double cap_pressure_error(double theta_deg, int nr, double cahn) {
 std::string sessile_caps(SceneContext& ctx) {
   const std::vector<int> grids{36, 54, 81};
   std::vector<Column> cols{{"columns (-)", std::vector<double>(grids.begin(), grids.end())}};
-  std::string got = "Sessile caps on a sphere (radius 0.45, exact P = 2 / a), pressure errors on " +
-                    fmt::format("{}", fmt::join(grids, " / ")) + " columns: ";
+  std::vector<std::string> parts;
+  std::vector<double> at30;  // the 30 deg errors
   for (double th : {30.0, 60.0, 90.0}) {
     std::vector<double> e;
     for (int n : grids) e.push_back(cap_pressure_error(th, n, GridParams{}.cahn));
     cols.push_back({fmt::format("cap pressure error {:.0f} deg (-)", th), e});
     ctx.check_close(fmt::format("sessile cap on a sphere, {:.0f} deg, finest grid: pressure", th), 0.0, e.back(),
                     wp::core::Tolerance{0.03, 0.0}, "as for the bridge's pressure");
-    std::vector<double> in_pc;
-    for (double x : e) in_pc.push_back(100.0 * x);
-    got += fmt::format("{:.0f} deg {}; ", th, fmt::format("{:+.2f}", fmt::join(in_pc, " / ")));
+    parts.push_back(fmt::format("{:.0f} deg {:+.2f} / {:+.2f} / {:+.2f}", th, 100 * e[0], 100 * e[1], 100 * e[2]));
+    if (th == 30.0) at30 = e;
   }
+  // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns
   const int n0 = grids[1];
   const double cahn0 = GridParams{}.cahn;
-  std::vector<double> fixed;
-  for (double m : {1.0, 1.5, 2.25}) fixed.push_back(cap_pressure_error(30.0, static_cast<int>(std::lround(m * n0)), m * cahn0));
+  const std::vector<double> fixed{at30[1], cap_pressure_error(30.0, 81, 1.5 * cahn0),
+                                  cap_pressure_error(30.0, 122, 2.25 * cahn0)};
   ctx.write_csv("dyn-static-bridge-caps.csv", cols);
-  return got + fmt::format(
-                   "(in %). At 30 deg with eps = {:.4f} R fixed on {} / {} / {} columns (eps / dr = 1.5, 2.25, "
-                   "3.375): {:+.2f} / {:+.2f} / {:+.2f} %. ",
-                   cahn0 * GridParams{}.r_out / n0, n0, std::lround(1.5 * n0), std::lround(2.25 * n0), 100 * fixed[0],
-                   100 * fixed[1], 100 * fixed[2]);
+  return fmt::format(
+      "Sessile caps on a sphere (radius 0.45, exact P = 2 / a), pressure errors (%) on {} columns: {}. At 30 deg "
+      "with eps = {:.4f} R fixed on {} / 81 / 122 columns (eps / dr = 1.5, 2.25, 3.375): {:+.2f} / {:+.2f} / {:+.2f} "
+      "%. ",
+      fmt::join(grids, " / "), fmt::join(parts, "; "), cahn0 * GridParams{}.r_out / n0, n0, 100 * fixed[0],
+      100 * fixed[1], 100 * fixed[2]);
 }
 
 void run(SceneContext& ctx) {
@@ -326,7 +327,7 @@ void run(SceneContext& ctx) {
       "correction at 3293d29): the wetting ghosts on the spheres were set from the wall row's difference along the "
       "row, while the wall face's gradient in the fluxes takes the mean of the wall row's and the ghost row's. On a "
       "sloped wall (n_r != 0) the condition applied was then not the one asked, by an amount that at a width tied to "
-      "the grid does not fall: the pressure's error grew under refinement (-0.5 / -1.8 / -3.0 % on 24 / 36 / 54 "
+      "the grid does not fall: the pressure's error grew under refinement (+0.5 / -1.8 / -3.0 % on 24 / 36 / 54 "
       "columns for 30/30 at 1.5 dr, -4.7 % on 122), and a 30 deg cap on a sphere was 9 % low. The ghosts now solve "
       "the condition as the fluxes see it (a tridiagonal system along each wall row; plates and mirror planes are "
       "unchanged). The limits taken in order (above) still give the exact meniscus: at a fixed eps the pressure "
