@@ -169,26 +169,62 @@ std::string profile_resolution(SceneContext& ctx) {
          ordered_limit(ctx, k) + ordered_limit(ctx, Case{20, 40, 0.0});
 }
 
-// A sessile cap on sphere i: a spherical cap of radius a meeting the unit sphere at theta (its centre a
-// distance d = sqrt(1 + a^2 - 2 a cos theta) from the sphere's), exact at rest with P = 2 / a. The liquid
-// volume outside the sphere: the cap's sphere less the lens the two spheres share.
-double cap_volume(double a, double theta) {
-  const double d = std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
-  const double lens = wp::core::pi * std::pow(1.0 + a - d, 2) * (d * d + 2.0 * d * a - 3.0 * a * a + 2.0 * d + 6.0 * a - 3.0) /
-                      (12.0 * d);
-  return 4.0 / 3.0 * wp::core::pi * a * a * a - lens;
+// A sessile cap of radius a meeting the lower wall at theta, exact at rest with P = 2 / a. On the unit sphere
+// its centre lies d = sqrt(1 + a^2 - 2 a cos theta) from the sphere's, and the liquid outside the sphere is the
+// cap's sphere less the lens the two share; on the plate z = -0.4 it is a spherical segment.
+struct CapShape {
+  bool plate;
+  double centre_z(double a, double theta) const {
+    return plate ? -0.4 - a * std::cos(theta) : -1.4 + std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
+  }
+  double volume(double a, double theta) const {
+    if (plate) return wp::core::pi * a * a * a * (2.0 - 3.0 * std::cos(theta) + std::pow(std::cos(theta), 3)) / 3.0;
+    const double d = std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
+    const double lens = wp::core::pi * std::pow(1.0 + a - d, 2) *
+                        (d * d + 2.0 * d * a - 3.0 * a * a + 2.0 * d + 6.0 * a - 3.0) / (12.0 * d);
+    return 4.0 / 3.0 * wp::core::pi * a * a * a - lens;
+  }
+  // The radius for a volume (bisection; the volume grows with a).
+  double radius(double v, double theta) const {
+    double lo = 0.01, hi = 2.0;
+    for (int it = 0; it < 100; ++it) (volume(0.5 * (lo + hi), theta) < v ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  }
+  // The angle of the cap with volume v and its apex at z (bisection; at a fixed volume the apex rises with theta).
+  double angle(double v, double apex) const {
+    double lo = 0.05, hi = wp::core::pi - 0.05;
+    for (int it = 0; it < 100; ++it) {
+      const double t = 0.5 * (lo + hi), a = radius(v, t);
+      (centre_z(a, t) + a < apex ? lo : hi) = t;
+    }
+    return 0.5 * (lo + hi);
+  }
+  // The angle of the cap with volume v and radius a (bisection; at a fixed radius the volume grows with theta).
+  double angle_for_radius(double v, double a) const {
+    double lo = 0.05, hi = wp::core::pi - 0.05;
+    for (int it = 0; it < 100; ++it) (volume(a, 0.5 * (lo + hi)) < v ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  }
+};
+
+// The phi = 0 crossing on the axis (the first cell column), from below.
+double apex_z(const FlowSnapshot& s) {
+  for (int j = 0; j + 1 < s.nz; ++j) {
+    const auto k = static_cast<std::size_t>(j * s.nr), n = static_cast<std::size_t>((j + 1) * s.nr);
+    if (s.phi[k] > 0.0 && s.phi[n] <= 0.0) return s.z[k] + s.phi[k] / (s.phi[k] - s.phi[n]) * (s.z[n] - s.z[k]);
+  }
+  throw wp::core::SolverError("sessile cap: no phi = 0 crossing on the axis");
 }
 
-// The cap's radius for a volume (bisection; the volume grows with a).
-double cap_radius(double volume, double theta) {
-  double lo = 0.01, hi = 2.0;
-  for (int it = 0; it < 100; ++it) (cap_volume(0.5 * (lo + hi), theta) < volume ? lo : hi) = 0.5 * (lo + hi);
-  return 0.5 * (lo + hi);
-}
+struct CapResult {
+  double pressure_error;      // P a / 2 - 1, a of the exact cap with the model's sharp volume
+  double angle_deg;           // the contact angle of the exact cap with the model's volume and apex
+  double pressure_angle_deg;  // ... with the model's volume and radius 2 / P
+};
 
-// The cap of radius 0.45 at theta (deg) held for t = 0.15 under a mirror plane at z = 0.4 (gap 0.8), the
-// liquid pressure averaged over the second half against 2 / a of the cap with the sharp volume it has.
-double cap_pressure_error(double theta_deg, int nr, double cahn) {
+// The cap held for t = 0.15 under a mirror plane at z = 0.4 (gap 0.8), the liquid pressure averaged over the
+// second half (steady by then: the apex angle of a 30 deg cap on 54 columns moves 0.03 deg by t = 1.2, probed).
+CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, double cahn) {
   FlowParams f;
   f.ca = 1e-2;
   f.we = dynamic::thesis::water_weber(f.ca);
@@ -199,10 +235,10 @@ double cap_pressure_error(double theta_deg, int nr, double cahn) {
   c.grid.nr = nr;
   c.grid.nz = 2 * nr / 3;
   c.grid.cahn = cahn;
-  const double theta = wp::core::deg_to_rad(theta_deg), a = 0.45;
-  c.lower = {WallKind::sphere, theta};
+  const double theta = wp::core::deg_to_rad(theta_deg);
+  c.lower = {shape.plate ? WallKind::plate : WallKind::sphere, theta};
   c.upper = {WallKind::symmetry, wp::core::pi / 2};
-  c.liquid = sphere_drop(a, -0.4 - 1.0 + std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta)));
+  c.liquid = sphere_drop(a, shape.centre_z(a, theta));
   DynamicBridge b(c);
   const double t_end = 0.15;
   double sum = 0.0, weight = 0.0;
@@ -210,38 +246,73 @@ double cap_pressure_error(double theta_deg, int nr, double cahn) {
     b.step(t_end);
     if (b.state().time > 0.5 * t_end) sum += b.state().liquid_pressure * b.dt(), weight += b.dt();
   }
-  return sum / weight * cap_radius(b.state().sharp_volume, theta) / 2.0 - 1.0;
+  const double v = b.state().sharp_volume, p = sum / weight, deg = 180.0 / wp::core::pi;
+  return {p * shape.radius(v, theta) / 2.0 - 1.0, shape.angle(v, apex_z(b.snapshot())) * deg,
+          shape.angle_for_radius(v, 2.0 / p) * deg};
 }
 
-// The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) at 30 / 60 /
-// 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the pressure
-// from), and at 30 deg with eps = 1.5 dr of 54 columns fixed as the grid is refined.
+// Caps at each angle on each grid, the finest checked; the 30 deg results kept in `at30`.
+std::string cap_series(SceneContext& ctx, const CapShape& shape, double a, const std::vector<int>& grids,
+                       const std::vector<double>& angles, std::vector<Column>& cols, std::vector<CapResult>& at30) {
+  const std::string wall = shape.plate ? "plate" : "sphere";
+  std::vector<std::string> parts;
+  for (double th : angles) {
+    std::vector<CapResult> res;
+    std::vector<double> e, ang, pang;
+    for (int n : grids) {
+      res.push_back(hold_cap(shape, a, th, n, GridParams{}.cahn));
+      e.push_back(100.0 * res.back().pressure_error);
+      ang.push_back(res.back().angle_deg);
+      pang.push_back(res.back().pressure_angle_deg);
+    }
+    cols.push_back({fmt::format("{} cap pressure error {:.0f} deg (%)", wall, th), e});
+    cols.push_back({fmt::format("{} cap apex angle {:.0f} deg (deg)", wall, th), ang});
+    cols.push_back({fmt::format("{} cap pressure angle {:.0f} deg (deg)", wall, th), pang});
+    ctx.check_close(fmt::format("sessile cap on a {}, {:.0f} deg, finest grid: pressure", wall, th), 0.0,
+                    res.back().pressure_error, wp::core::Tolerance{0.03, 0.0}, "as for the bridge's pressure");
+    parts.push_back(fmt::format("{:.0f} deg {:+.2f} (apex angle {:.1f}, pressure angle {:.1f} deg)", th,
+                                fmt::join(e, " / "), fmt::join(ang, " / "), fmt::join(pang, " / ")));
+    if (th == 30.0) at30 = res;
+  }
+  return fmt::format("on the {} (radius {}) on {} columns: {}", wall, a, fmt::join(grids, " / "),
+                     fmt::join(parts, "; "));
+}
+
+// The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) on the sphere at
+// 30 / 60 / 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the
+// pressure from), at 30 deg with eps = 1.5 dr of 54 columns fixed as the grid is refined, and on the plate at
+// 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36).
 std::string sessile_caps(SceneContext& ctx) {
   const std::vector<int> grids{36, 54, 81};
   std::vector<Column> cols{{"columns (-)", std::vector<double>(grids.begin(), grids.end())}};
-  std::vector<std::string> parts;
-  std::vector<double> at30;  // the 30 deg errors
-  for (double th : {30.0, 60.0, 90.0}) {
-    std::vector<double> e;
-    for (int n : grids) e.push_back(cap_pressure_error(th, n, GridParams{}.cahn));
-    cols.push_back({fmt::format("cap pressure error {:.0f} deg (-)", th), e});
-    ctx.check_close(fmt::format("sessile cap on a sphere, {:.0f} deg, finest grid: pressure", th), 0.0, e.back(),
-                    wp::core::Tolerance{0.03, 0.0}, "as for the bridge's pressure");
-    parts.push_back(fmt::format("{:.0f} deg {:+.2f} / {:+.2f} / {:+.2f}", th, 100 * e[0], 100 * e[1], 100 * e[2]));
-    if (th == 30.0) at30 = e;
-  }
+  std::vector<Column> plate_cols{{"columns (-)", {54.0, 81.0}}};
+  std::vector<CapResult> at30, plate30;
+  const CapShape sphere{false}, plate{true};
+  const std::string on_sphere = cap_series(ctx, sphere, 0.45, grids, {30.0, 60.0, 90.0}, cols, at30);
+  const std::string on_plate = cap_series(ctx, plate, 0.5, {54, 81}, {30.0, 60.0}, plate_cols, plate30);
   // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns
   const int n0 = grids[1];
   const double cahn0 = GridParams{}.cahn;
-  const std::vector<double> fixed{at30[1], cap_pressure_error(30.0, 81, 1.5 * cahn0),
-                                  cap_pressure_error(30.0, 122, 2.25 * cahn0)};
+  const std::vector<CapResult> fixed{at30[1], hold_cap(sphere, 0.45, 30.0, 81, 1.5 * cahn0),
+                                     hold_cap(sphere, 0.45, 30.0, 122, 2.25 * cahn0)};
   ctx.write_csv("dyn-static-bridge-caps.csv", cols);
+  ctx.write_csv("dyn-static-bridge-plate-caps.csv", plate_cols);
+  std::vector<double> fe, fa, fp;
+  for (const CapResult& r : fixed)
+    fe.push_back(100.0 * r.pressure_error), fa.push_back(r.angle_deg), fp.push_back(r.pressure_angle_deg);
+  // how steep P is in theta at a fixed volume: the radius's rise for one degree less at 30 deg
+  auto per_degree = [](const CapShape& shape, double a) {
+    const double th = wp::core::deg_to_rad(30.0), v = shape.volume(a, th);
+    return 100.0 * (shape.radius(v, th - wp::core::deg_to_rad(1.0)) / a - 1.0);
+  };
   return fmt::format(
-      "Sessile caps on a sphere (radius 0.45, exact P = 2 / a), pressure errors (%) on {} columns: {}. At 30 deg "
-      "with eps = {:.4f} R fixed on {} / 81 / 122 columns (eps / dr = 1.5, 2.25, 3.375): {:+.2f} / {:+.2f} / {:+.2f} "
-      "%. ",
-      fmt::join(grids, " / "), fmt::join(parts, "; "), cahn0 * GridParams{}.r_out / n0, n0, 100 * fixed[0],
-      100 * fixed[1], 100 * fixed[2]);
+      "Sessile caps (exact P = 2 / a; pressure errors in %; apex angle: the contact angle of the exact cap with the "
+      "model's volume and apex height; pressure angle: with its volume and radius 2 / P) {}; {}. On the sphere at 30 "
+      "deg with eps = {:.4f} R fixed on {} / 81 / 122 columns (eps / dr = 1.5, 2.25, 3.375): {:+.2f} % (apex angle "
+      "{:.1f}, pressure angle {:.1f} deg). At a fixed volume a 30 deg cap's radius grows by {:.1f} % on the sphere "
+      "({:.1f} % on the plate) for each degree less. ",
+      on_sphere, on_plate, cahn0 * GridParams{}.r_out / n0, n0, fmt::join(fe, " / "), fmt::join(fa, " / "),
+      fmt::join(fp, " / "), per_degree(sphere, 0.45), per_degree(plate, 0.5));
 }
 
 void run(SceneContext& ctx) {
@@ -334,11 +405,15 @@ void run(SceneContext& ctx) {
       "converges under grid refinement, now by differences of 0-1.5 % that are not always monotone, and the "
       "grid-converged pressures fall toward Young-Laplace as eps falls (the diffuse-interface error, O(eps), is "
       "positive here). The tied eps = 2 dr series now falls toward Young-Laplace from above; its first-order "
-      "Richardson value undershoots, as the O(eps) and the grid errors mix. Not resolved: a cap at 30 deg on a "
-      "sphere is 6-7 % low at the tied width 1.5 dr, with no fall over 36-81 columns, against 0.1-0.8 % on a plate "
-      "(probed outside the report: a 30 deg cap of radius 0.5 on a plate, 54 / 81 columns); at 90 deg the sphere's "
-      "cap is as close as a plate's. At a fixed eps its error falls as the grid is refined (above): the contact line "
-      "on the sloped wall at a small angle is under-resolved at 1.5 dr, and a width tied to the grid keeps that "
+      "Richardson value undershoots, as the O(eps) and the grid errors mix. Not resolved: the contact angle on the "
+      "sloped wall at 1.5 dr. A 30 deg cap on the sphere is 6-7 % under its Laplace pressure on 36-81 columns, and on "
+      "54 and 81 columns its pressure angle and its apex angle agree to within about half a degree (above): the "
+      "pressure is right for the shape the model holds, and that shape meets the sphere at about 27 deg, not 30. "
+      "The plate holds 30 deg to within about a degree, and at 60 deg the plate and the sphere are alike (above). A "
+      "cap at a small angle magnifies an error in its angle (the radius's growth per degree, above), so a 3 % check "
+      "on its pressure asks the angle to within a degree. At a fixed eps the sphere's 30 deg angle rises toward 30 "
+      "deg as the grid is refined (above): the contact line on the sloped wall is under-resolved at 1.5 dr, and a "
+      "width tied to the grid keeps that "
       "error, as the bridge's pressure did before the correction. ",
       GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
