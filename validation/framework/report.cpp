@@ -218,6 +218,28 @@ void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene
   core::write_file_atomic(opt.out_dir / "REPORT.md", md);
 }
 
+// The speed-against-error benchmarks (wp_bench next to the binary) into benchmarks.json, written whole or not at all.
+void run_benchmarks(const ReproduceOptions& opt) {
+  if (!fs::exists(opt.benchmark_exe)) {
+    std::cerr << "benchmarks ... skipped: " << opt.benchmark_exe << " not found (build the wp_bench target)\n";
+    return;
+  }
+  if (opt.verbose) std::cerr << "benchmarks ... " << std::flush;
+  const fs::path tmp = opt.out_dir / "benchmarks.json.tmp";
+  const std::string cmd = "'" + opt.benchmark_exe.string() +
+                          "' --benchmark_min_time=0.05 --benchmark_out_format=json"
+                          " --benchmark_out='" +
+                          tmp.string() + "' > /dev/null 2>&1";
+  if (const int rc = std::system(cmd.c_str()); rc != 0) {
+    fs::remove(tmp);
+    std::cerr << "\nbenchmarks failed: " << opt.benchmark_exe << " returned " << rc
+              << "; benchmarks.json not written\n";
+    return;
+  }
+  fs::rename(tmp, opt.out_dir / "benchmarks.json");
+  if (opt.verbose) std::cerr << "done\n";
+}
+
 }  // namespace
 
 std::string scene_status(const std::vector<Check>& checks) {
@@ -260,14 +282,7 @@ int reproduce(const ReproduceOptions& options) {
     if (opt.verbose) std::cerr << v["status"].get<std::string>() << fmt::format(" ({:.2f} s)\n", v["runtime_s"].get<double>());
   }
   draw_figures(figures, opt.out_dir);
-  if (!opt.benchmark_exe.empty() && fs::exists(opt.benchmark_exe)) {
-    if (opt.verbose) std::cerr << "benchmarks ... " << std::flush;
-    const fs::path tmp = opt.out_dir / "benchmarks.json.tmp";
-    const std::string cmd = "'" + opt.benchmark_exe.string() + "' --benchmark_min_time=0.05 --benchmark_out_format=json"
-                            " --benchmark_out='" + tmp.string() + "' > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) fs::rename(tmp, opt.out_dir / "benchmarks.json");
-    if (opt.verbose) std::cerr << "done\n";
-  }
+  if (!opt.benchmark_exe.empty()) run_benchmarks(opt);
   write_report(opt, all);
   if (!input_errors.empty()) {
     std::string msg = "bad input data:";
