@@ -2,12 +2,13 @@
 // verification ladder (Laplace pressure of a static drop, a drop's oscillation frequency, a
 // thread's pinch-off, a static bridge against the exact
 // Young-Laplace equilibrium), exact conservation on the stretching grid, determinism, a short
-// stretch to rupture, grid convergence at a fixed interface width, the mobility weights, the
-// implicit viscous term, and the messages for bad input.
+// stretch to rupture, grid convergence at a fixed interface width, the Laplacian on the sheared grid
+// over a sphere, the mobility weights, the implicit viscous term, and the messages for bad input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/constants.hpp"
@@ -63,6 +64,53 @@ TEST(DynamicBridge, StaticDropHasTheLaplacePressure) {
   const FlowState coarse = run(24, 200), finer = run(32, 300);
   EXPECT_NEAR(coarse.liquid_pressure, 2.0 / 0.35, 0.04 * 2.0 / 0.35);
   EXPECT_LT(finer.max_speed, coarse.max_speed);  // measured 1.0e-2 -> 8.1e-3 (Ca_s = Ca |u|, Ca = 1)
+}
+
+namespace {
+// The Laplacian of phi on the grid over a sphere (the body-fitted rows sheared along the wall), read from the
+// chemical potential at construction, mu_c = lambda ((phi^3 - phi) / eps^2 - lap phi), lambda = 3 eps / (2 sqrt 2),
+// against the exact one for phi = 0.1 cos(3 beta), beta the polar angle about the sphere's centre: its normal
+// derivative on the sphere is zero, which the 90 deg wetting condition imposes. The largest errors over the
+// interior rows and over the wall row, up to mid-gap (the mirror plane above is not a zero-gradient plane of this
+// phi) and r < 0.6 (nor is the outlet).
+std::pair<double, double> sphere_grid_laplacian_errors(int nr) {
+  const double eps = 1.5 * 0.8 / nr, lambda = 3.0 * eps / (2.0 * std::sqrt(2.0)), zs = -1.4;  // the centre
+  auto beta = [zs](double r, double z) { return std::atan2(r, z - zs); };
+  FlowCase c;
+  c.gap = 0.8;
+  c.flow.speed = 0.0;
+  c.grid.nr = nr;
+  c.grid.nz = 2 * nr / 3;
+  c.lower = {WallKind::sphere, pi / 2};
+  c.upper = {WallKind::symmetry, pi / 2};
+  c.liquid = [&](double r, double z) { return std::sqrt(2.0) * eps * std::atanh(0.1 * std::cos(3.0 * beta(r, z))); };
+  const FlowSnapshot s = DynamicBridge(c).snapshot();
+  double interior = 0.0, wall = 0.0;
+  for (int j = 0; j <= s.nz / 2; ++j)
+    for (int i = 0; i < 3 * s.nr / 4; ++i) {
+      const auto k = static_cast<std::size_t>(j * s.nr + i);
+      const double ph = s.phi[k], b = beta(s.r[k], s.z[k]), rho2 = s.r[k] * s.r[k] + (s.z[k] - zs) * (s.z[k] - zs);
+      const double exact =
+          -0.3 * (std::cos(b) * std::sin(3 * b) + 3 * std::sin(b) * std::cos(3 * b)) / (std::sin(b) * rho2);
+      const double e = std::abs((ph * ph * ph - ph) / (eps * eps) - s.mu_c[k] / lambda - exact);
+      double& worst = j == 0 ? wall : interior;
+      worst = std::max(worst, e);
+    }
+  return {interior, wall};
+}
+}  // namespace
+
+// The mapped grid's Laplacian on the sheared rows over a sphere: second order inside (measured order 1.80 from 64 to
+// 128 columns, 1.70 from 48 to 96: the wall's slope grows with r), and converging in the wall row, where imposing
+// the normal derivative exactly leaves the cell-centred closure's first-order local truncation (measured order 0.61
+// from 64 to 128, 0.83 from 128 to 256; a plate shows it too for a phi whose third normal derivative is not zero).
+// Probed: without the grid's non-orthogonal terms both errors stay near 0.42 on every grid, and the wetting ghosts
+// set as before 3293d29 (the wall row's difference alone) leave the wall row's at 0.114 from 32 to 256 columns.
+TEST(DynamicBridge, LaplacianOnTheShearedSphereGridConverges) {
+  const auto [in64, wall64] = sphere_grid_laplacian_errors(64);
+  const auto [in128, wall128] = sphere_grid_laplacian_errors(128);
+  EXPECT_GT(std::log2(in64 / in128), 1.6);      // second order, less the pre-asymptotic 0.2 measured
+  EXPECT_GT(std::log2(wall64 / wall128), 0.3);  // half the measured 0.61; an error a finer grid keeps gives 0
 }
 
 // Rung 4 (coarse): a bridge started from the exact equilibrium at S = 0.4, walls held still, keeps
