@@ -169,6 +169,13 @@ std::string profile_resolution(SceneContext& ctx) {
          ordered_limit(ctx, k) + ordered_limit(ctx, Case{20, 40, 0.0});
 }
 
+// The x in [lo, hi] where the increasing function f reaches `target` (bisection to round-off).
+template <typename F>
+double increasing_root(const F& f, double target, double lo, double hi) {
+  for (int it = 0; it < 100; ++it) (f(0.5 * (lo + hi)) < target ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
 // A sessile cap of radius a meeting the lower wall at theta, exact at rest with P = 2 / a. On the unit sphere
 // its centre lies d = sqrt(1 + a^2 - 2 a cos theta) from the sphere's, and the liquid outside the sphere is the
 // cap's sphere less the lens the two share; on the plate z = -0.4 it is a spherical segment.
@@ -184,26 +191,21 @@ struct CapShape {
                         (d * d + 2.0 * d * a - 3.0 * a * a + 2.0 * d + 6.0 * a - 3.0) / (12.0 * d);
     return 4.0 / 3.0 * wp::core::pi * a * a * a - lens;
   }
-  // The radius for a volume (bisection; the volume grows with a).
+  // The radius for a volume (the volume grows with a).
   double radius(double v, double theta) const {
-    double lo = 0.01, hi = 2.0;
-    for (int it = 0; it < 100; ++it) (volume(0.5 * (lo + hi), theta) < v ? lo : hi) = 0.5 * (lo + hi);
-    return 0.5 * (lo + hi);
+    return increasing_root([&](double a) { return volume(a, theta); }, v, 0.01, 2.0);
   }
-  // The angle of the cap with volume v and its apex at z (bisection; at a fixed volume the apex rises with theta).
+  // The angle of the cap with volume v and its apex at z = apex (at a fixed volume the apex rises with theta).
   double angle(double v, double apex) const {
-    double lo = 0.05, hi = wp::core::pi - 0.05;
-    for (int it = 0; it < 100; ++it) {
-      const double t = 0.5 * (lo + hi), a = radius(v, t);
-      (centre_z(a, t) + a < apex ? lo : hi) = t;
-    }
-    return 0.5 * (lo + hi);
+    const auto apex_at = [&](double t) {
+      const double a = radius(v, t);
+      return centre_z(a, t) + a;
+    };
+    return increasing_root(apex_at, apex, 0.05, wp::core::pi - 0.05);
   }
-  // The angle of the cap with volume v and radius a (bisection; at a fixed radius the volume grows with theta).
+  // The angle of the cap with volume v and radius a (at a fixed radius the volume grows with theta).
   double angle_for_radius(double v, double a) const {
-    double lo = 0.05, hi = wp::core::pi - 0.05;
-    for (int it = 0; it < 100; ++it) (volume(a, 0.5 * (lo + hi)) < v ? lo : hi) = 0.5 * (lo + hi);
-    return 0.5 * (lo + hi);
+    return increasing_root([&](double t) { return volume(a, t); }, v, 0.05, wp::core::pi - 0.05);
   }
 };
 
@@ -251,9 +253,15 @@ CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, do
           shape.angle_for_radius(v, 2.0 / p) * deg};
 }
 
-// Caps at each angle on each grid, the finest checked; the 30 deg results kept in `at30`.
-std::string cap_series(SceneContext& ctx, const CapShape& shape, double a, const std::vector<int>& grids,
-                       const std::vector<double>& angles, std::vector<Column>& cols, std::vector<CapResult>& at30) {
+struct CapSeries {
+  std::string text;
+  std::vector<CapResult> at30;  // the 30 deg caps, one per grid
+};
+
+// Caps at each angle on each grid, the finest checked.
+CapSeries cap_series(SceneContext& ctx, const CapShape& shape, double a, const std::vector<int>& grids,
+                     const std::vector<double>& angles, std::vector<Column>& cols) {
+  std::vector<CapResult> at30;
   const std::string wall = shape.plate ? "plate" : "sphere";
   std::vector<std::string> parts;
   for (double th : angles) {
@@ -274,8 +282,9 @@ std::string cap_series(SceneContext& ctx, const CapShape& shape, double a, const
                                 fmt::join(e, " / "), fmt::join(ang, " / "), fmt::join(pang, " / ")));
     if (th == 30.0) at30 = res;
   }
-  return fmt::format("on the {} (radius {}) on {} columns: {}", wall, a, fmt::join(grids, " / "),
-                     fmt::join(parts, "; "));
+  return {
+      fmt::format("on the {} (radius {}) on {} columns: {}", wall, a, fmt::join(grids, " / "), fmt::join(parts, "; ")),
+      at30};
 }
 
 // The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) on the sphere at
@@ -286,10 +295,10 @@ std::string sessile_caps(SceneContext& ctx) {
   const std::vector<int> grids{36, 54, 81};
   std::vector<Column> cols{{"columns (-)", std::vector<double>(grids.begin(), grids.end())}};
   std::vector<Column> plate_cols{{"columns (-)", {54.0, 81.0}}};
-  std::vector<CapResult> at30, plate30;
   const CapShape sphere{false}, plate{true};
-  const std::string on_sphere = cap_series(ctx, sphere, 0.45, grids, {30.0, 60.0, 90.0}, cols, at30);
-  const std::string on_plate = cap_series(ctx, plate, 0.5, {54, 81}, {30.0, 60.0}, plate_cols, plate30);
+  const CapSeries on_sphere = cap_series(ctx, sphere, 0.45, grids, {30.0, 60.0, 90.0}, cols);
+  const std::string on_plate = cap_series(ctx, plate, 0.5, {54, 81}, {30.0, 60.0}, plate_cols).text;
+  const std::vector<CapResult>& at30 = on_sphere.at30;
   // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns
   const int n0 = grids[1];
   const double cahn0 = GridParams{}.cahn;
@@ -311,7 +320,7 @@ std::string sessile_caps(SceneContext& ctx) {
       "deg with eps = {:.4f} R fixed on {} / 81 / 122 columns (eps / dr = 1.5, 2.25, 3.375): {:+.2f} % (apex angle "
       "{:.1f}, pressure angle {:.1f} deg). At a fixed volume a 30 deg cap's radius grows by {:.1f} % on the sphere "
       "({:.1f} % on the plate) for each degree less. ",
-      on_sphere, on_plate, cahn0 * GridParams{}.r_out / n0, n0, fmt::join(fe, " / "), fmt::join(fa, " / "),
+      on_sphere.text, on_plate, cahn0 * GridParams{}.r_out / n0, n0, fmt::join(fe, " / "), fmt::join(fa, " / "),
       fmt::join(fp, " / "), per_degree(sphere, 0.45), per_degree(plate, 0.5));
 }
 
