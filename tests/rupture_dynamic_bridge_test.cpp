@@ -74,8 +74,6 @@ namespace {
 // interior rows and over the wall row, up to mid-gap (the mirror plane above is not a zero-gradient plane of this
 // phi) and r < 0.6 (nor is the outlet).
 std::pair<double, double> sphere_grid_laplacian_errors(int nr) {
-  const double eps = 1.5 * 0.8 / nr, lambda = 3.0 * eps / (2.0 * std::sqrt(2.0)), zs = -1.4;  // the centre
-  auto beta = [zs](double r, double z) { return std::atan2(r, z - zs); };
   FlowCase c;
   c.gap = 0.8;
   c.flow.speed = 0.0;
@@ -83,6 +81,9 @@ std::pair<double, double> sphere_grid_laplacian_errors(int nr) {
   c.grid.nz = 2 * nr / 3;
   c.lower = {WallKind::sphere, pi / 2};
   c.upper = {WallKind::symmetry, pi / 2};
+  const double eps = c.grid.cahn * (c.grid.r_out / nr), lambda = 3.0 * eps / (2.0 * std::sqrt(2.0));
+  const double zs = -0.5 * c.gap - 1.0;  // the sphere's centre
+  auto beta = [zs](double r, double z) { return std::atan2(r, z - zs); };
   c.liquid = [&](double r, double z) { return std::sqrt(2.0) * eps * std::atanh(0.1 * std::cos(3.0 * beta(r, z))); };
   const FlowSnapshot s = DynamicBridge(c).snapshot();
   double interior = 0.0, wall = 0.0;

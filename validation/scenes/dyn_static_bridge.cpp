@@ -176,13 +176,15 @@ double increasing_root(const F& f, double target, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
+constexpr double kCapWall = -0.4;  // the caps' lower wall: the plate, or the sphere's tip (gap 0.8 to the mirror)
+
 // A sessile cap of radius a meeting the lower wall at theta, exact at rest with P = 2 / a. On the unit sphere
 // its centre lies d = sqrt(1 + a^2 - 2 a cos theta) from the sphere's, and the liquid outside the sphere is the
-// cap's sphere less the lens the two share; on the plate z = -0.4 it is a spherical segment.
+// cap's sphere less the lens the two share; on the plate it is a spherical segment.
 struct CapShape {
   bool plate;
   double centre_z(double a, double theta) const {
-    return plate ? -0.4 - a * std::cos(theta) : -1.4 + std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
+    return plate ? kCapWall - a * std::cos(theta) : kCapWall - 1.0 + std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
   }
   double volume(double a, double theta) const {
     if (plate) return wp::core::pi * a * a * a * (2.0 - 3.0 * std::cos(theta) + std::pow(std::cos(theta), 3)) / 3.0;
@@ -224,7 +226,7 @@ struct CapResult {
   double pressure_angle_deg;  // ... with the model's volume and radius 2 / P
 };
 
-// The cap held for t = 0.15 under a mirror plane at z = 0.4 (gap 0.8), the liquid pressure averaged over the
+// The cap held for t = 0.15 under a mirror plane at z = -kCapWall, the liquid pressure averaged over the
 // second half (steady by then: the apex angle of a 30 deg cap on 54 columns moves 0.03 deg by t = 1.2, probed).
 CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, double cahn) {
   FlowParams f;
@@ -232,7 +234,7 @@ CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, do
   f.we = dynamic::thesis::water_weber(f.ca);
   f.speed = 0.0;
   FlowCase c;
-  c.gap = 0.8;
+  c.gap = -2.0 * kCapWall;
   c.flow = f;
   c.grid.nr = nr;
   c.grid.nz = 2 * nr / 3;
