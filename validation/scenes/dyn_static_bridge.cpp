@@ -226,9 +226,13 @@ struct CapResult {
   double pressure_angle_deg;  // ... with the model's volume and radius 2 / P
 };
 
+// Rows for square cells on the axis (dz = dr: the gap -2 kCapWall over r_out), as the bridges' cells are near
+// their contact lines; the caps' cells were 1.5 x taller than wide before (nz = 2 nr / 3, kept as a comparison).
+int square_rows(int nr) { return static_cast<int>(std::lround(nr * -2.0 * kCapWall / GridParams{}.r_out)); }
+
 // The cap held for t = 0.15 under a mirror plane at z = -kCapWall, the liquid pressure averaged over the
 // second half (steady by then: the apex angle of a 30 deg cap on 54 columns moves 0.03 deg by t = 1.2, probed).
-CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, double cahn) {
+CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, double cahn, int nz) {
   FlowParams f;
   f.ca = 1e-2;
   f.we = dynamic::thesis::water_weber(f.ca);
@@ -237,7 +241,7 @@ CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, do
   c.gap = -2.0 * kCapWall;
   c.flow = f;
   c.grid.nr = nr;
-  c.grid.nz = 2 * nr / 3;
+  c.grid.nz = nz;
   c.grid.cahn = cahn;
   const double theta = wp::core::deg_to_rad(theta_deg);
   c.lower = {shape.plate ? WallKind::plate : WallKind::sphere, theta};
@@ -270,7 +274,7 @@ CapSeries cap_series(SceneContext& ctx, const CapShape& shape, double a, const s
     std::vector<CapResult> res;
     std::vector<double> e, ang, pang;
     for (int n : grids) {
-      res.push_back(hold_cap(shape, a, th, n, GridParams{}.cahn));
+      res.push_back(hold_cap(shape, a, th, n, GridParams{}.cahn, square_rows(n)));
       e.push_back(100.0 * res.back().pressure_error);
       ang.push_back(res.back().angle_deg);
       pang.push_back(res.back().pressure_angle_deg);
@@ -292,25 +296,54 @@ CapSeries cap_series(SceneContext& ctx, const CapShape& shape, double a, const s
 // The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) on the sphere at
 // 30 / 60 / 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the
 // pressure from), at 30 deg with eps = 1.5 dr of 54 columns fixed as the grid is refined, and on the plate at
-// 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36).
+// 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36), all on square cells; the 30 deg cap
+// on the sphere also on the taller cells of the caps' grid before, as a comparison.
 std::string sessile_caps(SceneContext& ctx) {
+  const double a_sphere = 0.45, a_plate = 0.5;  // the caps' radii
   const std::vector<int> grids{36, 54, 81};
   std::vector<Column> cols{{"columns (-)", std::vector<double>(grids.begin(), grids.end())}};
   std::vector<Column> plate_cols{{"columns (-)", {54.0, 81.0}}};
   const CapShape sphere{false}, plate{true};
-  const CapSeries on_sphere = cap_series(ctx, sphere, 0.45, grids, {30.0, 60.0, 90.0}, cols);
-  const std::string on_plate = cap_series(ctx, plate, 0.5, {54, 81}, {30.0, 60.0}, plate_cols).text;
+  const CapSeries on_sphere = cap_series(ctx, sphere, a_sphere, grids, {30.0, 60.0, 90.0}, cols);
+  const CapSeries on_plate = cap_series(ctx, plate, a_plate, {54, 81}, {30.0, 60.0}, plate_cols);
   const std::vector<CapResult>& at30 = on_sphere.at30;
   // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns
   const int n0 = grids[1];
   const double cahn0 = GridParams{}.cahn;
-  const std::vector<CapResult> fixed{at30[1], hold_cap(sphere, 0.45, 30.0, 81, 1.5 * cahn0),
-                                     hold_cap(sphere, 0.45, 30.0, 122, 2.25 * cahn0)};
+  const std::vector<CapResult> fixed{at30[1], hold_cap(sphere, a_sphere, 30.0, 81, 1.5 * cahn0, square_rows(81)),
+                                     hold_cap(sphere, a_sphere, 30.0, 122, 2.25 * cahn0, square_rows(122))};
+  // the same 30 deg caps on cells 1.5 x taller than wide (the caps' grid before): eps = 1.5 dr is one cell height
+  std::vector<CapResult> tall;
+  for (int n : {54, 81}) tall.push_back(hold_cap(sphere, a_sphere, 30.0, n, cahn0, 2 * n / 3));
   ctx.write_csv("dyn-static-bridge-caps.csv", cols);
   ctx.write_csv("dyn-static-bridge-plate-caps.csv", plate_cols);
-  std::vector<double> fe, fa, fp;
-  for (const CapResult& r : fixed)
+  std::vector<double> fe, fa, fp, fixed_size, te, ta, se, sa;
+  for (const CapResult& r : fixed) {
     fe.push_back(100.0 * r.pressure_error), fa.push_back(r.angle_deg), fp.push_back(r.pressure_angle_deg);
+    fixed_size.push_back(std::abs(r.pressure_error));
+  }
+  for (std::size_t k = 0; k < tall.size(); ++k) {
+    te.push_back(100.0 * tall[k].pressure_error), ta.push_back(tall[k].angle_deg);
+    se.push_back(100.0 * at30[k + 1].pressure_error), sa.push_back(at30[k + 1].angle_deg);
+  }
+  ctx.write_csv("dyn-static-bridge-cap-aspect.csv", {{"columns (-)", {54.0, 81.0}},
+                                                     {"sphere cap pressure error 30 deg on square cells (%)", se},
+                                                     {"sphere cap apex angle 30 deg on square cells (deg)", sa},
+                                                     {"sphere cap pressure error 30 deg on cells dz = 1.5 dr (%)", te},
+                                                     {"sphere cap apex angle 30 deg on cells dz = 1.5 dr (deg)", ta}});
+  // at the fixed eps: do the grid's steps shrink (the error of that width, not the grid's), while the tied
+  // series' error falls with eps?
+  std::vector<double> tied_size;
+  for (const CapResult& r : at30) tied_size.push_back(std::abs(r.pressure_error));
+  const bool grid_converging = decreasing(fixed_size) && std::abs(fe[2] - fe[1]) < 0.5 * std::abs(fe[1] - fe[0]);
+  const std::string levelling =
+      grid_converging && decreasing(tied_size)
+          ? fmt::format(
+                ", toward about {:.1f} %: at that width (eps / a = {:.3f}) the model's own diffuse-interface "
+                "error, not the grid's, holds the cap under its Laplace pressure, and with eps tied to dr "
+                "(above) the error falls as eps does",
+                fe[2], cahn0 * GridParams{}.r_out / n0 / a_sphere)
+          : std::string(", not toward a limit on these grids");
   // how steep P is in theta at a fixed volume: the radius's rise for one degree less at 30 deg
   auto per_degree = [](const CapShape& shape, double a) {
     const double th = wp::core::deg_to_rad(30.0), v = shape.volume(a, th);
@@ -321,9 +354,18 @@ std::string sessile_caps(SceneContext& ctx) {
       "model's volume and apex height; pressure angle: with its volume and radius 2 / P) {}; {}. On the sphere at 30 "
       "deg with eps = {:.4f} R fixed on {} / 81 / 122 columns (eps / dr = 1.5, 2.25, 3.375): {:+.2f} % (apex angle "
       "{:.1f}, pressure angle {:.1f} deg). At a fixed volume a 30 deg cap's radius grows by {:.1f} % on the sphere "
-      "({:.1f} % on the plate) for each degree less. ",
-      on_sphere.text, on_plate, cahn0 * GridParams{}.r_out / n0, n0, fmt::join(fe, " / "), fmt::join(fa, " / "),
-      fmt::join(fp, " / "), per_degree(sphere, 0.45), per_degree(plate, 0.5));
+      "({:.1f} % on the plate) for each degree less, so a 3 % check on its pressure asks the angle to within about a "
+      "degree. Finding: the caps' cells are square on the axis (dz = dr), as the bridges' are near their contact "
+      "lines; on cells 1.5 x taller than wide (nz = 2 nr / 3, the caps' grid before), where eps = 1.5 dr is one "
+      "cell height across the rows, the 30 deg cap on the sphere on 54 / 81 columns is {:+.2f} % (apex angle {:.1f} "
+      "deg), against {:+.2f} % ({:.1f} deg) on square cells: that part of its error was the interface's resolution "
+      "across the rows. Not resolved: on square cells the 30 deg cap on the sphere is still {:+.2f} % on the finest "
+      "grid, where the plate's is {:+.2f} %. At the fixed eps its error changes by {:+.2f} then {:+.2f} points as the "
+      "grid is refined{}. ",
+      on_sphere.text, on_plate.text, cahn0 * GridParams{}.r_out / n0, n0, fmt::join(fe, " / "), fmt::join(fa, " / "),
+      fmt::join(fp, " / "), per_degree(sphere, a_sphere), per_degree(plate, a_plate), fmt::join(te, " / "),
+      fmt::join(ta, " / "), fmt::join(se, " / "), fmt::join(sa, " / "), 100.0 * at30.back().pressure_error,
+      100.0 * on_plate.at30.back().pressure_error, fe[1] - fe[0], fe[2] - fe[1], levelling);
 }
 
 void run(SceneContext& ctx) {
@@ -416,16 +458,7 @@ void run(SceneContext& ctx) {
       "converges under grid refinement, now by differences of 0-1.5 % that are not always monotone, and the "
       "grid-converged pressures fall toward Young-Laplace as eps falls (the diffuse-interface error, O(eps), is "
       "positive here). The tied eps = 2 dr series now falls toward Young-Laplace from above; its first-order "
-      "Richardson value undershoots, as the O(eps) and the grid errors mix. Not resolved: the contact angle on the "
-      "sloped wall at 1.5 dr. A 30 deg cap on the sphere is 6-7 % under its Laplace pressure on 36-81 columns, and on "
-      "54 and 81 columns its pressure angle and its apex angle agree to within about half a degree (above): the "
-      "pressure is right for the shape the model holds, and that shape meets the sphere at about 27 deg, not 30. "
-      "The plate holds 30 deg to within about a degree, and at 60 deg the plate and the sphere are alike (above). A "
-      "cap at a small angle magnifies an error in its angle (the radius's growth per degree, above), so a 3 % check "
-      "on its pressure asks the angle to within a degree. At a fixed eps the sphere's 30 deg angle rises toward 30 "
-      "deg as the grid is refined (above): the contact line on the sloped wall is under-resolved at 1.5 dr, and a "
-      "width tied to the grid keeps that "
-      "error, as the bridge's pressure did before the correction. ",
+      "Richardson value undershoots, as the O(eps) and the grid errors mix. ",
       GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
