@@ -313,8 +313,9 @@ std::string sessile_caps(SceneContext& ctx) {
   const std::vector<CapResult> fixed{at30[1], hold_cap(sphere, a_sphere, 30.0, 81, 1.5 * cahn0, square_rows(81)),
                                      hold_cap(sphere, a_sphere, 30.0, 122, 2.25 * cahn0, square_rows(122))};
   // the same 30 deg caps on cells 1.5 x taller than wide (the caps' grid before): eps = 1.5 dr is one cell height
+  const std::vector<int> tall_grids{grids[1], grids[2]};
   std::vector<CapResult> tall;
-  for (int n : {54, 81}) tall.push_back(hold_cap(sphere, a_sphere, 30.0, n, cahn0, 2 * n / 3));
+  for (int n : tall_grids) tall.push_back(hold_cap(sphere, a_sphere, 30.0, n, cahn0, 2 * n / 3));
   ctx.write_csv("dyn-static-bridge-caps.csv", cols);
   ctx.write_csv("dyn-static-bridge-plate-caps.csv", plate_cols);
   std::vector<double> fe, fa, fp, fixed_size, te, ta, se, sa;
@@ -322,11 +323,11 @@ std::string sessile_caps(SceneContext& ctx) {
     fe.push_back(100.0 * r.pressure_error), fa.push_back(r.angle_deg), fp.push_back(r.pressure_angle_deg);
     fixed_size.push_back(std::abs(r.pressure_error));
   }
-  for (std::size_t k = 0; k < tall.size(); ++k) {
+  for (std::size_t k = 0; k < tall.size(); ++k) {  // the square-cell caps on the same grids (grids[1], grids[2])
     te.push_back(100.0 * tall[k].pressure_error), ta.push_back(tall[k].angle_deg);
     se.push_back(100.0 * at30[k + 1].pressure_error), sa.push_back(at30[k + 1].angle_deg);
   }
-  ctx.write_csv("dyn-static-bridge-cap-aspect.csv", {{"columns (-)", {54.0, 81.0}},
+  ctx.write_csv("dyn-static-bridge-cap-aspect.csv", {{"columns (-)", {tall_grids.begin(), tall_grids.end()}},
                                                      {"sphere cap pressure error 30 deg on square cells (%)", se},
                                                      {"sphere cap apex angle 30 deg on square cells (deg)", sa},
                                                      {"sphere cap pressure error 30 deg on cells dz = 1.5 dr (%)", te},
@@ -357,15 +358,16 @@ std::string sessile_caps(SceneContext& ctx) {
       "({:.1f} % on the plate) for each degree less, so a 3 % check on its pressure asks the angle to within about a "
       "degree. Finding: the caps' cells are square on the axis (dz = dr), as the bridges' are near their contact "
       "lines; on cells 1.5 x taller than wide (nz = 2 nr / 3, the caps' grid before), where eps = 1.5 dr is one "
-      "cell height across the rows, the 30 deg cap on the sphere on 54 / 81 columns is {:+.2f} % (apex angle {:.1f} "
+      "cell height across the rows, the 30 deg cap on the sphere on {} columns is {:+.2f} % (apex angle {:.1f} "
       "deg), against {:+.2f} % ({:.1f} deg) on square cells: that part of its error was the interface's resolution "
       "across the rows. Not resolved: on square cells the 30 deg cap on the sphere is still {:+.2f} % on the finest "
       "grid, where the plate's is {:+.2f} %. At the fixed eps its error changes by {:+.2f} then {:+.2f} points as the "
       "grid is refined{}. ",
       on_sphere.text, on_plate.text, cahn0 * GridParams{}.r_out / n0, n0, fmt::join(fe, " / "), fmt::join(fa, " / "),
-      fmt::join(fp, " / "), per_degree(sphere, a_sphere), per_degree(plate, a_plate), fmt::join(te, " / "),
-      fmt::join(ta, " / "), fmt::join(se, " / "), fmt::join(sa, " / "), 100.0 * at30.back().pressure_error,
-      100.0 * on_plate.at30.back().pressure_error, fe[1] - fe[0], fe[2] - fe[1], levelling);
+      fmt::join(fp, " / "), per_degree(sphere, a_sphere), per_degree(plate, a_plate), fmt::join(tall_grids, " / "),
+      fmt::join(te, " / "), fmt::join(ta, " / "), fmt::join(se, " / "), fmt::join(sa, " / "),
+      100.0 * at30.back().pressure_error, 100.0 * on_plate.at30.back().pressure_error, fe[1] - fe[0], fe[2] - fe[1],
+      levelling);
 }
 
 void run(SceneContext& ctx) {
