@@ -231,7 +231,8 @@ struct CapResult {
 int square_rows(int nr) { return static_cast<int>(std::lround(nr * -2.0 * kCapWall / GridParams{}.r_out)); }
 
 // The cap held for t = 0.15 under a mirror plane at z = -kCapWall, the liquid pressure averaged over the
-// second half (steady by then: the apex angle of a 30 deg cap on 54 columns moves 0.03 deg by t = 1.2, probed).
+// second half (steady by then: the apex angle of a 30 deg cap on 54 columns moves 0.03 deg by t = 1.2, probed on the
+// caps' earlier cells, 1.5 x taller than wide).
 CapResult hold_cap(const CapShape& shape, double a, double theta_deg, int nr, double cahn, int nz) {
   FlowParams f;
   f.ca = 1e-2;
@@ -307,11 +308,14 @@ std::string sessile_caps(SceneContext& ctx) {
   const CapSeries on_sphere = cap_series(ctx, sphere, a_sphere, grids, {30.0, 60.0, 90.0}, cols);
   const CapSeries on_plate = cap_series(ctx, plate, a_plate, {54, 81}, {30.0, 60.0}, plate_cols);
   const std::vector<CapResult>& at30 = on_sphere.at30;
-  // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns
+  // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns (eps / dr = cahn0 x 1, 1.5, 2.25)
   const int n0 = grids[1];
   const double cahn0 = GridParams{}.cahn;
-  const std::vector<CapResult> fixed{at30[1], hold_cap(sphere, a_sphere, 30.0, 81, 1.5 * cahn0, square_rows(81)),
-                                     hold_cap(sphere, a_sphere, 30.0, 122, 2.25 * cahn0, square_rows(122))};
+  const std::vector<int> fixed_grids{n0, 81, 122};
+  const std::vector<double> fixed_cahn{cahn0, 1.5 * cahn0, 2.25 * cahn0};
+  std::vector<CapResult> fixed{at30[1]};
+  for (std::size_t k = 1; k < fixed_grids.size(); ++k)
+    fixed.push_back(hold_cap(sphere, a_sphere, 30.0, fixed_grids[k], fixed_cahn[k], square_rows(fixed_grids[k])));
   // the same 30 deg caps on cells 1.5 x taller than wide (the caps' grid before): eps = 1.5 dr is one cell height
   const std::vector<int> tall_grids{grids[1], grids[2]};
   std::vector<CapResult> tall;
@@ -334,6 +338,7 @@ std::string sessile_caps(SceneContext& ctx) {
                                                      {"sphere cap apex angle 30 deg on cells dz = 1.5 dr (deg)", ta}});
   // at the fixed eps: do the grid's steps shrink (the error of that width, not the grid's), while the tied
   // series' error falls with eps?
+  const double eps0 = cahn0 * GridParams{}.r_out / n0;
   std::vector<double> tied_size;
   for (const CapResult& r : at30) tied_size.push_back(std::abs(r.pressure_error));
   const bool grid_converging = decreasing(fixed_size) && std::abs(fe[2] - fe[1]) < 0.5 * std::abs(fe[1] - fe[0]);
@@ -343,7 +348,7 @@ std::string sessile_caps(SceneContext& ctx) {
                 ", toward about {:.1f} %: at that width (eps / a = {:.3f}) the model's own diffuse-interface "
                 "error, not the grid's, holds the cap under its Laplace pressure, and with eps tied to dr "
                 "(above) the error falls as eps does",
-                fe[2], cahn0 * GridParams{}.r_out / n0 / a_sphere)
+                fe[2], eps0 / a_sphere)
           : std::string(", not toward a limit on these grids");
   // how steep P is in theta at a fixed volume: the radius's rise for one degree less at 30 deg
   auto per_degree = [](const CapShape& shape, double a) {
@@ -353,7 +358,7 @@ std::string sessile_caps(SceneContext& ctx) {
   return fmt::format(
       "Sessile caps (exact P = 2 / a; pressure errors in %; apex angle: the contact angle of the exact cap with the "
       "model's volume and apex height; pressure angle: with its volume and radius 2 / P) {}; {}. On the sphere at 30 "
-      "deg with eps = {:.4f} R fixed on {} / 81 / 122 columns (eps / dr = 1.5, 2.25, 3.375): {:+.2f} % (apex angle "
+      "deg with eps = {:.4f} R fixed on {} columns (eps / dr = {}): {:+.2f} % (apex angle "
       "{:.1f}, pressure angle {:.1f} deg). At a fixed volume a 30 deg cap's radius grows by {:.1f} % on the sphere "
       "({:.1f} % on the plate) for each degree less, so a 3 % check on its pressure asks the angle to within about a "
       "degree. Finding: the caps' cells are square on the axis (dz = dr), as the bridges' are near their contact "
@@ -363,11 +368,11 @@ std::string sessile_caps(SceneContext& ctx) {
       "across the rows. Not resolved: on square cells the 30 deg cap on the sphere is still {:+.2f} % on the finest "
       "grid, where the plate's is {:+.2f} %. At the fixed eps its error changes by {:+.2f} then {:+.2f} points as the "
       "grid is refined{}. ",
-      on_sphere.text, on_plate.text, cahn0 * GridParams{}.r_out / n0, n0, fmt::join(fe, " / "), fmt::join(fa, " / "),
-      fmt::join(fp, " / "), per_degree(sphere, a_sphere), per_degree(plate, a_plate), fmt::join(tall_grids, " / "),
-      fmt::join(te, " / "), fmt::join(ta, " / "), fmt::join(se, " / "), fmt::join(sa, " / "),
-      100.0 * at30.back().pressure_error, 100.0 * on_plate.at30.back().pressure_error, fe[1] - fe[0], fe[2] - fe[1],
-      levelling);
+      on_sphere.text, on_plate.text, eps0, fmt::join(fixed_grids, " / "), fmt::join(fixed_cahn, ", "),
+      fmt::join(fe, " / "), fmt::join(fa, " / "), fmt::join(fp, " / "), per_degree(sphere, a_sphere),
+      per_degree(plate, a_plate), fmt::join(tall_grids, " / "), fmt::join(te, " / "), fmt::join(ta, " / "),
+      fmt::join(se, " / "), fmt::join(sa, " / "), 100.0 * at30.back().pressure_error,
+      100.0 * on_plate.at30.back().pressure_error, fe[1] - fe[0], fe[2] - fe[1], levelling);
 }
 
 void run(SceneContext& ctx) {
