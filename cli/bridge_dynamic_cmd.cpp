@@ -40,6 +40,7 @@ struct DynamicArgs {
   double diffusion_length = dyn::FlowParams{}.diffusion_length;
   double slip_length = dyn::FlowParams{}.slip_length;
   std::string mobility_weight = "w";
+  std::string mobility_scaling = "sharp-limit";
   std::string viscous = "explicit";
   std::string volume_constraint = "shift";
   double initial_separation = 0.0;
@@ -71,6 +72,13 @@ dyn::MobilityWeight parse_mobility_weight(const std::string& text) {
   if (text == "w") return dyn::MobilityWeight::degenerate;
   if (text == "w2") return dyn::MobilityWeight::degenerate_squared;
   throw core::InputError("mobility_weight: '" + text + "' is not constant, w or w2");
+}
+
+// sharp-limit | fixed: what the mobility holds as eps changes (see dyn::MobilityScaling).
+dyn::MobilityScaling parse_mobility_scaling(const std::string& text) {
+  if (text == "sharp-limit") return dyn::MobilityScaling::sharp_limit;
+  if (text == "fixed") return dyn::MobilityScaling::fixed;
+  throw core::InputError("mobility_scaling: '" + text + "' is not sharp-limit or fixed");
 }
 
 // explicit | implicit: the viscous term's time integration (see dyn::ViscousScheme).
@@ -139,6 +147,7 @@ void run(const DynamicArgs& a) {
   core::require_range("interface_cells", a.interface_cells, 0.5, 4.0);
   grid.cahn = a.interface_cells;
   grid.mobility_weight = parse_mobility_weight(a.mobility_weight);
+  grid.mobility_scaling = parse_mobility_scaling(a.mobility_scaling);
   grid.viscous = parse_viscous(a.viscous);
   grid.volume = parse_volume_constraint(a.volume_constraint);
   core::require_range("progress_every", a.progress_every, 1.0, 1e9);
@@ -183,6 +192,8 @@ void run(const DynamicArgs& a) {
   out["diffusion_length"] = flow.diffusion_length;
   out["slip_length"] = flow.slip_length;
   out["mobility_weight"] = a.mobility_weight;
+  out["mobility_scaling"] = a.mobility_scaling;
+  out["mobility"] = dyn::mobility(flow, grid, out["interface_width"].get<double>());
   out["viscous"] = a.viscous;
   out["volume_constraint"] = a.volume_constraint;
   out["initial_separation"] = s0;
@@ -227,11 +238,18 @@ void add_bridge_dynamic(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--slip-length", a->slip_length, "Navier slip length l_s / R on the spheres, [0, 1]; 0: no slip")
       ->capture_default_str();
-  sub->add_option("--diffusion-length", a->diffusion_length,
-                  "Cahn-Hilliard diffusion length l_d / R, (0, 1]: the mobility is l_d^2 / Ca")
+  sub->add_option(
+         "--diffusion-length", a->diffusion_length,
+         fmt::format("Cahn-Hilliard diffusion length l_d / R, (0, 1], at eps = {} R: the mobility is l_d^2 / Ca there",
+                     dyn::kMobilityReferenceWidth))
       ->capture_default_str();
   sub->add_option("--mobility-weight", a->mobility_weight,
                   "constant, w or w2: the mobility's face weight, w = (1 - phi_P^2)(1 - phi_N^2)")
+      ->capture_default_str();
+  sub->add_option(
+         "--mobility-scaling", a->mobility_scaling,
+         "sharp-limit or fixed: hold the sharp-interface limit's transport (M, or M eps for w and w2) or M itself "
+         "as eps changes")
       ->capture_default_str();
   sub->add_option("--viscous", a->viscous,
                   "explicit or implicit viscous term (implicit drops the viscous step limit: for We << Ca)")

@@ -52,6 +52,7 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   expect_bad("--ca 0.1 --interface-cells 5", "interface_cells = 5 is outside the allowed range [0.5, 4]");
   expect_bad("--ca 0.1 --diffusion-length 0", "diffusion_length = 0 is outside the allowed range (0, 1]");
   expect_bad("--ca 0.1 --mobility-weight cubic", "mobility_weight: 'cubic' is not constant, w or w2");
+  expect_bad("--ca 0.1 --mobility-scaling linear", "mobility_scaling: 'linear' is not sharp-limit or fixed");
   expect_bad("--ca 0.1 --viscous crank-nicolson", "viscous: 'crank-nicolson' is not explicit or implicit");
   expect_bad("--ca 0.1 --volume-constraint lagrange", "volume_constraint: 'lagrange' is not none or shift");
   expect_bad_prefix("--ca 0.1 --grid 16 --slip-length 2", "slip_length = 2 is outside the allowed range [0, 1]");
@@ -81,6 +82,13 @@ TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
   EXPECT_EQ(other["diffusion_length"].get<double>(), 0.2);
   EXPECT_EQ(other["mobility_weight"].get<std::string>(), "constant");
   EXPECT_NE(base["rupture_distance"].get<double>(), other["rupture_distance"].get<double>());
+  // eps = 0.05 R on 24 columns, twice the reference width: w holds M eps, so M is half of l_d^2 / Ca
+  const double m_ref = 0.1 * 0.1 / 0.1;
+  EXPECT_DOUBLE_EQ(base["mobility"].get<double>(), 0.5 * m_ref);
+  const auto fixed = run("--mobility-scaling fixed");
+  EXPECT_EQ(fixed["mobility_scaling"].get<std::string>(), "fixed");
+  EXPECT_DOUBLE_EQ(fixed["mobility"].get<double>(), m_ref);
+  EXPECT_NE(fixed["rupture_distance"].get<double>(), base["rupture_distance"].get<double>());
   const auto slip = run("--slip-length 0.3");
   EXPECT_EQ(slip["slip_length"].get<double>(), 0.3);
   EXPECT_NE(slip["rupture_distance"].get<double>(), base["rupture_distance"].get<double>());

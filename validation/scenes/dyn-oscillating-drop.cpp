@@ -239,13 +239,13 @@ void run(SceneContext& ctx) {
       "larger than the half of the Laplace-pressure error that the tolerance allows: the interface is thick for this "
       "drop (a = {:.1f} eps on n = 32). With eps = dr the frequency was 5.7 % low on n = 32 (the report at commit "
       "85144f9), where the lattice potential (dyn-interface-pinning) made its own error. The sharp volume changes by "
-      "{} over the run on n = 32, held by the volume constraint, which puts back {} of the liquid (mobility l_d^2 / "
-      "Ca = 4e-4 at this Ca: the Cahn-Hilliard step dissolves the drop slowly into the gas). Without the constraint "
+      "{} over the run on n = 32, held by the volume constraint, which puts back {} of the liquid (mobility {:.1e} "
+      "on n = 32 at this Ca: the Cahn-Hilliard step dissolves the drop slowly into the gas). Without the constraint "
       "the drop shrank by 1.0 % and omega ~ a^(-3/2) rose by 0.5 % (12.94 on n = 32 in the report at commit "
       "8d81d20): that shrinkage had hidden part of the frequency error.",
       grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].fit.omega / w - 1),
       (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), 1.0 / eps_a(32), pc(grids[1].drift),
-      pc(grids[1].put_back)));
+      pc(grids[1].put_back), mobility(flow(), GridParams{}, GridParams{}.cahn / 32.0)));
 
   // at eps = dr (dr = R / n): not loosened when the default width became 1.5 dr
   const double tol32 = 1.0 / (2 * 32 * kRadius) + kAmplitude * kAmplitude, tol24 = 1.0 / (2 * 24 * kRadius) + kAmplitude * kAmplitude;

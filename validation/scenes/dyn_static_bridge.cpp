@@ -308,11 +308,13 @@ std::string sessile_caps(SceneContext& ctx) {
   const CapSeries on_sphere = cap_series(ctx, sphere, a_sphere, grids, {30.0, 60.0, 90.0}, cols);
   const CapSeries on_plate = cap_series(ctx, plate, a_plate, {54, 81}, {30.0, 60.0}, plate_cols);
   const std::vector<CapResult>& at30 = on_sphere.at30;
-  // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns (eps / dr = cahn0 x 1, 1.5, 2.25)
+  // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns (eps / dr = eps n / r_out, as the
+  // bridges' ordered limits: 1.5, 2.25, 3.39)
   const int n0 = grids[1];
-  const double cahn0 = GridParams{}.cahn;
+  const double cahn0 = GridParams{}.cahn, eps0 = cahn0 * GridParams{}.r_out / n0;
   const std::vector<int> fixed_grids{n0, 81, 122};
-  const std::vector<double> fixed_cahn{cahn0, 1.5 * cahn0, 2.25 * cahn0};
+  std::vector<double> fixed_cahn;
+  for (int n : fixed_grids) fixed_cahn.push_back(eps0 * n / GridParams{}.r_out);
   std::vector<CapResult> fixed{at30[1]};
   for (std::size_t k = 1; k < fixed_grids.size(); ++k)
     fixed.push_back(hold_cap(sphere, a_sphere, 30.0, fixed_grids[k], fixed_cahn[k], square_rows(fixed_grids[k])));
@@ -338,7 +340,6 @@ std::string sessile_caps(SceneContext& ctx) {
                                                      {"sphere cap apex angle 30 deg on cells dz = 1.5 dr (deg)", ta}});
   // at the fixed eps: do the grid's steps shrink (the error of that width, not the grid's), while the tied
   // series' error falls with eps?
-  const double eps0 = cahn0 * GridParams{}.r_out / n0;
   std::vector<double> tied_size;
   for (const CapResult& r : at30) tied_size.push_back(std::abs(r.pressure_error));
   const bool grid_converging = decreasing(fixed_size) && std::abs(fe[2] - fe[1]) < 0.5 * std::abs(fe[1] - fe[0]);
@@ -358,7 +359,7 @@ std::string sessile_caps(SceneContext& ctx) {
   return fmt::format(
       "Sessile caps (exact P = 2 / a; pressure errors in %; apex angle: the contact angle of the exact cap with the "
       "model's volume and apex height; pressure angle: with its volume and radius 2 / P) {}; {}. On the sphere at 30 "
-      "deg with eps = {:.4f} R fixed on {} columns (eps / dr = {}): {:+.2f} % (apex angle "
+      "deg with eps = {:.4f} R fixed on {} columns (eps / dr = {:.3g}): {:+.2f} % (apex angle "
       "{:.1f}, pressure angle {:.1f} deg). At a fixed volume a 30 deg cap's radius grows by {:.1f} % on the sphere "
       "({:.1f} % on the plate) for each degree less, so a 3 % check on its pressure asks the angle to within about a "
       "degree. Finding: the caps' cells are square on the axis (dz = dr), as the bridges' are near their contact "

@@ -109,14 +109,16 @@ void slow_stretching(SceneContext& ctx) {
       "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (the values "
       "above). The thesis's FLUENT runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). With eps tied to "
       "dr, S* grows under refinement (dyn-grid-study), so an agreement in S* on 32 x 21 cells owes part to the grid. ";
-  got += "Finding: the contact lines move only by Cahn-Hilliard diffusion (no slip on the spheres), with the mobility "
-         "M = l_d^2 / Ca of a fixed diffusion length. At low Ca that mobility is large, which brings S* to the "
-         "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
-         "liquid out of the sharp interface: the integral of (1 + phi) / 2 is conserved, its phi > 0 part is not "
-         "(the amounts put back above, which grow as Ca falls). The volume constraint "
-         "(VolumeConstraint::interface_shift, the default) puts that liquid back as a uniform normal shift of the "
-         "interface after every step. Without it S* at Ca = 1e-4 fell 4.5 % under the quasi-static value for 30/30 "
-         "(0.574, the report at commit 8d81d20); the lost liquid was the cause. ";
+  got +=
+      "Finding: the contact lines move only by Cahn-Hilliard diffusion (no slip on the spheres), with the mobility "
+      "of a fixed diffusion length l_d (M = l_d^2 / Ca at eps = 0.025 R, with M eps held as eps changes: "
+      "MobilityScaling). At low Ca that mobility is large, which brings S* to the "
+      "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
+      "liquid out of the sharp interface: the integral of (1 + phi) / 2 is conserved, its phi > 0 part is not "
+      "(the amounts put back above, which grow as Ca falls). The volume constraint "
+      "(VolumeConstraint::interface_shift, the default) puts that liquid back as a uniform normal shift of the "
+      "interface after every step. Without it S* at Ca = 1e-4 fell 4.5 % under the quasi-static value for 30/30 "
+      "(0.574, the report at commit 8d81d20); the lost liquid was the cause. ";
   ctx.write_csv("dyn-slow-stretching.csv", cols);
   ctx.figure(fig);
   ctx.thesis_states("S* rises with Ca and approaches the quasi-static value (0.62 for V = 0.1, theta = 30) for Ca <= 1e-3 "
@@ -147,13 +149,14 @@ double neck_at_gap(const std::vector<FlowState>& history, double gap) {
 // eps_fixed > 0: the interface width eps / R held fixed (the same diffuse-interface model on every
 // grid); 0: eps tied to dr at the default width, so that the model tends to its sharp-interface limit with the grid.
 GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs,
-                       MobilityWeight weight = GridParams{}.mobility_weight, double ca = 1e-2, double neck_gap = 0.0) {
+                       MobilityWeight weight = GridParams{}.mobility_weight, double ca = 1e-2, double neck_gap = 0.0,
+                       MobilityScaling scaling = GridParams{}.mobility_scaling) {
   GridSeries g;
   RuptureOptions opt;
   opt.progress_every = 5;
   for (int n : grids) {
     const double cahn = eps_fixed > 0.0 ? eps_fixed / (GridParams{}.r_out / n) : GridParams{}.cahn;
-    const Run run = stretch(30, 30, ca, n, s_qs, FlowParams{}.diffusion_length, weight, cahn, opt);
+    const Run run = stretch(30, 30, ca, n, s_qs, FlowParams{}.diffusion_length, weight, cahn, opt, scaling);
     g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
     g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
     g.put_back.push_back(run.r.integral_drift);
@@ -178,6 +181,51 @@ std::string describe(const GridSeries& g) {
                      g.secs[0], g.secs[1], g.secs[2], g.steps[0], g.steps[1], g.steps[2]);
 }
 
+// The tied series' limits taken in order at Ca = 0.01 need a third width, eps = 0.0167 R: its grid-converged
+// S* (Richardson of 0.7389 / 0.7297 / 0.7241 on 72 / 108 / 162 columns at eps / dr = 1.5 / 2.25 / 3.375,
+// observed order 1.22) was probed outside the report, since the 162-column run alone takes 6 min.
+constexpr double kProbedLimitAt0167 = 0.7154;
+
+// What the mobility holds as eps falls, and whether S* then has a sharp-interface limit: `held` and
+// `fixed_m` are the tied series with M eps and with M held; limit_wide, limit_mid the grid-converged S*
+// at eps_wide and eps_mid (this scene's fixed-width series).
+std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_m, double limit_wide, double limit_mid,
+                                double eps_wide, double eps_mid) {
+  const Convergence widths = richardson(limit_wide, limit_mid, kProbedLimitAt0167, eps_wide / eps_mid);
+  const std::string verdict =
+      widths.monotone ? fmt::format(
+                            "the steps shrink ({:+.4f}, then {:+.4f}; observed order {:.2f}), toward a sharp-interface "
+                            "limit of about {:.3f}",
+                            limit_mid - limit_wide, kProbedLimitAt0167 - limit_mid, widths.order, widths.limit)
+                      : fmt::format("the steps ({:+.4f}, then {:+.4f}) do not shrink: no limit on these widths",
+                                    limit_mid - limit_wide, kProbedLimitAt0167 - limit_mid);
+  return fmt::format(
+      "Finding: what the mobility holds as eps falls decides whether S* has a sharp-interface limit at Ca = 0.01. "
+      "The degenerate weight w confines the Cahn-Hilliard flux to the interface layer, so its sharp-interface limit "
+      "is surface diffusion with a coefficient of order M eps (Cahn, Elliott & Novick-Cohen 1996; Lee, Muench & "
+      "Sueli 2016). That diffusion moves the contact lines (no slip on the spheres) and gives the neck its last "
+      "thinning: on 48 x 32, S* is 0.861 / 0.732 / 0.676 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility, at "
+      "the reference width), against 0.648 / 0.633 / 0.622 at Ca = 1e-3 (probed with `wetparticles bridge-dynamic "
+      "--volume 0.1 --contact-angles-deg 30 --ca 0.001 --grid 48 --diffusion-length 0.05`). With M itself held "
+      "(MobilityScaling::fixed, the default before), M eps vanishes with eps and S* grows by a larger step at each "
+      "refinement ({:.4f}, above, and 0.8118 on 108 x 72, probed with `wetparticles bridge-dynamic --volume 0.1 "
+      "--contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-scaling fixed`); taken in order, its grid-converged "
+      "S* rose by about 0.035 each time eps fell by 1.5 (0.6753 / 0.7102 / 0.7463 at eps = 0.0375 / 0.0250 / "
+      "0.0167 R, the report at 2ec2692), as a growth in log(1 / eps) would. Holding M eps instead (the default, "
+      "with l_d given at eps = {} R), the tied series {} ({:.4f}, above), and a fourth grid gives 0.7432 on 108 x "
+      "72 (probed with `--grid 108`). Taken in order (grid-converged at a fixed eps, then eps falling, as for the "
+      "static bridge's pressure in dyn-static-bridge): {:.4f} at eps = {:.4f} R and {:.4f} at {:.4f} R (above), and "
+      "{:.4f} at {:.4f} R (probed with `--grid 162 --interface-cells 3.375`): {}. At eps = dr, holding M eps is not "
+      "enough: 0.7569 / 0.7627 / 0.7697 on 48 / 72 / 108 columns (probed with `--interface-cells 1`), as found "
+      "before 3293d29 without the volume constraint (0.860 / 0.885 / 0.912); there the lattice potential's "
+      "pressure error grows with the neck's radius in cells (dyn-interface-pinning).",
+      fmt::join(fixed_m.s, " / "), kMobilityReferenceWidth,
+      held.conv.monotone
+          ? fmt::format("converges (ratio of differences {:.2f}, observed order {:.2f})", held.conv.q, held.conv.order)
+          : std::string("does not converge on these grids"),
+      fmt::join(held.s, " / "), limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_mid / 1.5, verdict);
+}
+
 void grid_study(SceneContext& ctx) {
   const auto qs = YoungLaplaceBridge(angles(0.1, 30, 30)).rupture();
   const int coarse = grid_preset(GridLevel::coarse).nr, medium = grid_preset(GridLevel::medium).nr,
@@ -200,6 +248,10 @@ void grid_study(SceneContext& ctx) {
       grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, GridParams{}.mobility_weight, 1e-3);
   const GridSeries wide_slow =
       grid_series({32, coarse, medium}, eps_wide, qs.rupture_distance, GridParams{}.mobility_weight, 1e-3);
+  // The same with the mobility M itself held (MobilityScaling::fixed, the default before): the degenerate
+  // weight's layer transport M eps then falls with eps.
+  const GridSeries sharp_fixed = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance,
+                                             GridParams{}.mobility_weight, 1e-2, kNeckGap, MobilityScaling::fixed);
   // The same with a constant mobility (Yue, Zhou & Feng 2010 find the sharp-interface limit for it
   // at a fixed l_d), whose large halo the volume constraint puts back.
   const GridSeries sharp_constant = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, MobilityWeight::constant);
@@ -208,16 +260,19 @@ void grid_study(SceneContext& ctx) {
   ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
                                        {"steps (-)", fixed.steps}, {"volume drift (-)", fixed.drift},
                                        {"liquid put back (-)", fixed.put_back}, {"|S* - S*_Richardson| (-)", err}});
-  ctx.write_csv("dyn-grid-study-sharp-limit.csv", {{"cells (-)", sharp.cells},
-                                                   {"S* (-)", sharp.s},
-                                                   {"wall seconds (s)", sharp.secs},
-                                                   {"volume drift (-)", sharp.drift},
-                                                   {"liquid put back (-)", sharp.put_back},
-                                                   {"S* constant mobility (-)", sharp_constant.s},
-                                                   {"liquid put back constant mobility (-)", sharp_constant.put_back},
-                                                   {fmt::format("neck at S = {} (-)", kNeckGap), sharp.neck},
-                                                   {"S* Ca = 1e-3 (-)", sharp_slow.s},
-                                                   {"liquid put back Ca = 1e-3 (-)", sharp_slow.put_back}});
+  ctx.write_csv("dyn-grid-study-sharp-limit.csv",
+                {{"cells (-)", sharp.cells},
+                 {"S* (-)", sharp.s},
+                 {"wall seconds (s)", sharp.secs},
+                 {"volume drift (-)", sharp.drift},
+                 {"liquid put back (-)", sharp.put_back},
+                 {"S* constant mobility (-)", sharp_constant.s},
+                 {"liquid put back constant mobility (-)", sharp_constant.put_back},
+                 {fmt::format("neck at S = {} (-)", kNeckGap), sharp.neck},
+                 {"S* mobility fixed (-)", sharp_fixed.s},
+                 {fmt::format("neck at S = {} mobility fixed (-)", kNeckGap), sharp_fixed.neck},
+                 {"S* Ca = 1e-3 (-)", sharp_slow.s},
+                 {"liquid put back Ca = 1e-3 (-)", sharp_slow.put_back}});
   ctx.figure({"dyn-grid-study.png", "Grid study at Ca = 0.01 (V = 0.1, theta = 30), eps fixed: S* error against cost",
               "wall seconds", "|S* - Richardson estimate|", true, true,
               {{"NS, eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "wall seconds (s)", "|S* - S*_Richardson| (-)", "points"}}});
@@ -234,6 +289,8 @@ void grid_study(SceneContext& ctx) {
                {tied, "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"},
                {tied + ", constant mobility", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* constant mobility (-)",
                 "points"},
+               {tied + ", mobility fixed (M eps falls)", "dyn-grid-study-sharp-limit.csv", "cells (-)",
+                "S* mobility fixed (-)", "points"},
                {tied + ", Ca = 1e-3", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* Ca = 1e-3 (-)", "points"},
                {"eps = " + fmt::format("{:.4f}", eps_wide) + " R", "dyn-grid-study-wide.csv", "cells (-)",
                 "S* Ca = 0.01 (-)", "points"},
@@ -251,7 +308,7 @@ void grid_study(SceneContext& ctx) {
   ctx.check_true(
       fmt::format("the neck radius at S = {} converges as {} falls with the grid, Ca = 0.01", kNeckGap, tied), "> 1",
       sharp.neck_conv.q, sharp.neck_conv.monotone,
-      "the flow before pinch-off has the sharp-interface limit that S* lacks at this Ca (the finding below)");
+      "the flow before pinch-off converges with the tied width, as S* does (the finding below)");
   ctx.check_true(
       fmt::format("S* converges monotonically under refinement at fixed eps = {:.4f} R, Ca = 1e-3", eps_wide), "> 1",
       wide_slow.conv.q, wide_slow.conv.monotone,
@@ -264,20 +321,23 @@ void grid_study(SceneContext& ctx) {
   ctx.we_got(fmt::format(
       "At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. At eps = {:.4f} "
       "R fixed, {}. With {}, {}; the neck at S = {} is {:.4f} / {:.4f} / {:.4f} (ratio of differences {:.2f}, "
-      "observed order {:.2f}, Richardson {:.4f}). With {} and a constant mobility, {}. At Ca = 1e-3 with {}, {}. At "
-      "Ca = 1e-3 with eps = {:.4f} R fixed, {}.",
+      "observed order {:.2f}, Richardson {:.4f}). With {} and the mobility M fixed (not M eps), {}; the neck at S = "
+      "{} is {:.4f} / {:.4f} / {:.4f}. With {} and a constant mobility, {}. At Ca = 1e-3 with {}, {}. At Ca = 1e-3 "
+      "with eps = {:.4f} R fixed, {}.",
       qs.rupture_distance, eps, describe(fixed), eps_wide, describe(wide), tied, describe(sharp), kNeckGap,
       sharp.neck[0], sharp.neck[1], sharp.neck[2], sharp.neck_conv.q, sharp.neck_conv.order, sharp.neck_conv.limit,
-      tied, describe(sharp_constant), tied, describe(sharp_slow), eps_wide, describe(wide_slow)));
+      tied, describe(sharp_fixed), kNeckGap, sharp_fixed.neck[0], sharp_fixed.neck[1], sharp_fixed.neck[2], tied,
+      describe(sharp_constant), tied, describe(sharp_slow), eps_wide, describe(wide_slow)));
+  ctx.we_got(sharp_limit_finding(sharp, sharp_fixed, wide.conv.limit, fixed.conv.limit, eps_wide, eps));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
-      "Finding: the constant mobility makes S* far less sensitive to the tied width than the degenerate weight w "
-      "(the values above). {} With eps = dr (the default before the lattice potential, dyn-interface-pinning, made "
+      "Finding: the constant weight keeps M itself as eps falls (its sharp-interface limit is bulk diffusion, "
+      "whose coefficient is M), and it makes S* less sensitive to the tied width than w with M fixed did (the "
+      "values above). {} With eps = dr (the default before the lattice potential, dyn-interface-pinning, made "
       "it 1.5 dr) its S* rose by about the same step at each refinement: 0.6736 / 0.6809 / 0.6882 on 32 / 48 / 72 "
       "columns and 0.6972 on 108 x 72 (probed before the wetting ghosts' correction at 3293d29, which raised this "
       "scene's S* by 0.004-0.007, with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.01 "
-      "--grid 108 --mobility-weight constant --interface-cells 1`), as a growth in log(1 / eps) would (the moving "
-      "contact line's classic dependence on its cut-off length; a reading, not established here).",
+      "--grid 108 --mobility-weight constant --interface-cells 1`).",
       cm.monotone && cm.order >= 0.5
           ? fmt::format("At the default width it converges monotonically (ratio of differences {:.2f}, observed order "
                         "{:.2f}, Richardson S* {:.4f}), but the constraint puts back {:.0f} % of the liquid on the "
@@ -285,38 +345,19 @@ void grid_study(SceneContext& ctx) {
                         cm.q, cm.order, cm.limit, 100 * sharp_constant.put_back[0])
           : std::string("It has no limit on these grids either.")));
   ctx.we_got(fmt::format(
-      "Finding: at a fixed interface width the diffuse-interface model converges under grid refinement, with an "
-      "order between the scheme's formal orders, and Richardson gives its grid-converged S*. With eps tied to dr the "
-      "answer depends on the speed. At Ca = 1e-3 the tied series converges on these grids (the values above), but "
-      "slowly: a fourth grid gives 0.6426 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 "
-      "--contact-angles-deg 30 --ca 0.001 --grid 108`), so the differences run 0.0079 / 0.0052 / 0.0046. Taken in "
-      "order, the limits show S* rising as eps falls at this speed too: grid-converged {:.4f} at eps = {:.4f} R "
-      "(above) and about 0.631 at 0.0250 R (0.6328 / 0.6322 / 0.6312 on 48 / 72 / 108 columns, within 0.2 % but not "
-      "monotone; probed with `--ca 0.001 --grid 108 --interface-cells 3.375`). Two widths cannot show whether that "
-      "rise stops; a third (162 columns at this Ca) costs about an hour. At Ca = 0.01 (We = 7.2) it does not on "
-      "these grids: S* grows by a larger step at each refinement (0.8118 on 108 x 72, probed with `wetparticles "
-      "bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.01 --grid 108`), while the neck at S = 0.65, "
-      "before any of the grids' bridges breaks, converges at first order. The flow converges; the moment of "
-      "pinch-off does not. Taking the limits in order (grid-converged at a fixed eps, then eps falling, as for the "
-      "static bridge's pressure in dyn-static-bridge) shows that this is the model, not the grid: the grid-converged "
-      "S* is {:.4f} at eps = {:.4f} R and {:.4f} at {:.4f} R (above), and 0.7463 at 0.0167 R (0.7689 / 0.7594 / "
-      "0.7539 on 72 / 108 / 162 columns, observed order 1.35; probed with `wetparticles bridge-dynamic --volume 0.1 "
-      "--contact-angles-deg 30 --ca 0.01 --grid 162 --interface-cells 3.375`): it rises by about the same step each "
-      "time eps falls by 1.5, as a growth in log(1 / eps) would. At this speed the last thinning of the neck is "
-      "Cahn-Hilliard diffusion: on 48 x 32, S* is 0.861 / 0.732 / 0.676 at l_d = 0.05 / 0.1 / 0.2 "
-      "(dyn-contact-line-mobility), against 0.648 / 0.633 / 0.622 at Ca = 1e-3 (probed with `wetparticles "
-      "bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 --grid 48 --diffusion-length 0.05`). The "
-      "degenerate weight confines that diffusion to the interface layer; its sharp-interface limit is surface "
-      "diffusion with a coefficient of order M eps (Cahn, Elliott & Novick-Cohen 1996), which vanishes with eps, so "
-      "at every refinement the bridge holds on longer. At Ca = 1e-3 the bridge breaks within 1-5 % past the "
-      "quasi-static fold, where it collapses on its own, and S* depends on l_d seven times less. Scaling M with 1 / "
-      "eps (a fixed surface-diffusion coefficient) is not enough at Ca = 0.01 (probed outside the report before "
-      "3293d29, at eps = dr without the volume constraint, from S0 = 0.4: S* 0.860 / 0.885 / 0.912 on 48 / 72 / 108 "
-      "columns). The liquid that the Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is "
-      "a property of the model at a given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to "
-      "the interface (phi about -0.97 where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls "
-      "with eps (the amounts put back above).",
-      wide_slow.conv.limit, eps_wide, wide.conv.limit, eps_wide, fixed.conv.limit, eps));
+      "Finding: at Ca = 1e-3 the tied series converges on these grids (the values above), and a fourth grid gives "
+      "SLOW108 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
+      "--grid 108`). Taken in order, the limits show S* rising as eps falls at this speed: grid-converged {:.4f} at "
+      "eps = {:.4f} R (above) and about 0.631 at 0.0250 R (0.6328 / 0.6322 / 0.6312 on 48 / 72 / 108 columns, "
+      "within 0.2 % but not monotone; probed with `--ca 0.001 --grid 108 --interface-cells 3.375`, where the "
+      "mobility's scaling leaves M as it was). Two widths cannot show whether that rise stops; a third (162 columns "
+      "at this Ca) costs about an hour. At Ca = 1e-3 the bridge breaks within 1-5 % past the quasi-static fold, "
+      "where it collapses on its own, and S* depends on l_d seven times less than at Ca = 0.01. The liquid that the "
+      "Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a property of the model at a "
+      "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
+      "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
+      "above).",
+      wide_slow.conv.limit, eps_wide));
   ctx.we_got(
       "Finding (probed at eps = dr, the default before, and before 3293d29): the neck's pinch-off is driven by "
       "Cahn-Hilliard diffusion, not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R "
@@ -379,24 +420,25 @@ void contact_line_mobility(SceneContext& ctx) {
               "the thesis varies Ca at We = 1e-4 (Fig. 4-16), not along the water line; no thesis value at these conditions");
   ctx.thesis_states("The thesis's FLUENT runs move the contact line by the numerical slip of the VOF scheme on a no-slip wall, "
                     "with a static contact angle (4.5.1).");
-  ctx.we_got(got + fmt::format("Quasi-static S* {:.4f}. The diffusion length trades contact-line mobility against the "
-                               "liquid that the Cahn-Hilliard step keeps inside phi > 0, and the volume constraint "
-                               "puts back the rest (the largest sharp-volume drift of these runs: {:.1e}). The "
-                               "weight w = (1 - phi_P^2)(1 - phi_N^2) lets a halo of dissolved liquid spread into "
-                               "the gas beside the interface (phi about -0.97, the liquid's equilibrium bulk shift), "
-                               "and the halo grows as Ca falls (M = l_d^2 / Ca): w^2 stops most of it at the cost of "
-                               "stiffer contact lines (probed on 48 x 32 outside the report before 3293d29, without "
-                               "the volume constraint: drift 1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 "
-                               "/ 0.637 / 0.611; on 72 x 48: 0.65 / 0.58 % at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), "
-                               "but it has blown up where the contact lines are stiffest ({}16 x 10 cells at Ca = "
-                               "0.1, We = 720, with eps = dr), so w stays the default. With eps = dr and the volume "
-                               "constraint w^2 failed in more of these runs. Its pinch-off is violent without the "
-                               "constraint too: on 32 x 21 at l_d = 0.1 the unconstrained run blows up at t = 0.324, "
-                               "0.013 after its rupture at t = 0.311 (probed outside the report), and the "
-                               "constraint's slightly later pinch-off meets that instability before the neck has "
-                               "closed.",
-                               qs.rupture_distance, held,
-                               any_failed ? "the failures listed above; " : ""));
+  ctx.we_got(
+      got +
+      fmt::format("Quasi-static S* {:.4f}. The diffusion length trades contact-line mobility against the "
+                  "liquid that the Cahn-Hilliard step keeps inside phi > 0, and the volume constraint "
+                  "puts back the rest (the largest sharp-volume drift of these runs: {:.1e}). The "
+                  "weight w = (1 - phi_P^2)(1 - phi_N^2) lets a halo of dissolved liquid spread into "
+                  "the gas beside the interface (phi about -0.97, the liquid's equilibrium bulk shift), "
+                  "and the halo grows as Ca falls (M in proportion to l_d^2 / Ca): w^2 stops most of it at the cost of "
+                  "stiffer contact lines (probed on 48 x 32 outside the report before 3293d29, without "
+                  "the volume constraint: drift 1.0 / 1.1 / 1.3 % at Ca = 0.01 / 1e-3 / 3e-4, S* 0.853 "
+                  "/ 0.637 / 0.611; on 72 x 48: 0.65 / 0.58 % at Ca = 0.01 / 1e-3, S* 0.907 / 0.640), "
+                  "but it has blown up where the contact lines are stiffest ({}16 x 10 cells at Ca = "
+                  "0.1, We = 720, with eps = dr), so w stays the default. With eps = dr and the volume "
+                  "constraint w^2 failed in more of these runs. Its pinch-off is violent without the "
+                  "constraint too: on 32 x 21 at l_d = 0.1 the unconstrained run blows up at t = 0.324, "
+                  "0.013 after its rupture at t = 0.311 (probed outside the report), and the "
+                  "constraint's slightly later pinch-off meets that instability before the neck has "
+                  "closed.",
+                  qs.rupture_distance, held, any_failed ? "the failures listed above; " : ""));
 }
 
 const SceneInfo kMob{"dyn-contact-line-mobility", "Dynamic solver: S* and the liquid moved out of phi > 0 against the contact-line diffusion length", "4.5 (solver sensitivity)"};

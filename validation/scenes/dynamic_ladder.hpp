@@ -171,8 +171,8 @@ inline Run stretch_case(double volume, double ti, double tj, double s_qs, const 
 inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
                    double l_d = rupture::dynamic::FlowParams{}.diffusion_length,
                    rupture::dynamic::MobilityWeight weight = rupture::dynamic::GridParams{}.mobility_weight,
-                   double cahn = rupture::dynamic::GridParams{}.cahn,
-                   const rupture::dynamic::RuptureOptions& opt = {}) {
+                   double cahn = rupture::dynamic::GridParams{}.cahn, const rupture::dynamic::RuptureOptions& opt = {},
+                   rupture::dynamic::MobilityScaling scaling = rupture::dynamic::GridParams{}.mobility_scaling) {
   namespace dyn = rupture::dynamic;
   dyn::FlowParams f;
   f.ca = ca;
@@ -183,6 +183,7 @@ inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
   g.nz = 2 * nr / 3;
   g.mobility_weight = weight;
   g.cahn = cahn;
+  g.mobility_scaling = scaling;
   return stretch_case(0.1, ti, tj, s_qs, f, g, opt);
 }
 

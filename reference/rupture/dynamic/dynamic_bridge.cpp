@@ -41,6 +41,13 @@ void validate(const FlowParams& f) {
   core::require_range("slip_length", f.slip_length, 0.0, 1.0);
 }
 
+double mobility(const FlowParams& f, const GridParams& g, double eps) {
+  core::require_range("eps", eps, 1e-12, 1e3);
+  const double m = f.diffusion_length * f.diffusion_length / f.ca;
+  const bool layer = g.mobility_weight != MobilityWeight::constant;
+  return layer && g.mobility_scaling == MobilityScaling::sharp_limit ? m * kMobilityReferenceWidth / eps : m;
+}
+
 namespace {
 
 void validate(const Wall& w, const std::string& name) {
@@ -80,7 +87,7 @@ struct DynamicBridge::Impl {
       : c(std::move(fc)), g(c.lower, c.upper, c.grid.nr, c.grid.nz, c.grid.r_out) {
     eps = c.grid.cahn * g.dr();
     lambda = 3.0 * eps / (2.0 * std::sqrt(2.0));  // sigma = 2 sqrt(2) lambda / (3 eps) = 1
-    mobility = c.flow.diffusion_length * c.flow.diffusion_length / c.flow.ca;
+    mobility = dynamic::mobility(c.flow, c.grid, eps);
     const auto n = static_cast<std::size_t>(g.size());
     for (Field* f : {&phi, &mu, &ur, &uz, &p, &rho, &visc, &work}) f->assign(n, 0.0);
     Ur.assign(static_cast<std::size_t>((g.nr() + 1) * g.nz()), 0.0);

@@ -40,9 +40,9 @@ struct FlowParams {
   double density_ratio = 1.204 / 998.2;     // rho_gas / rho_liquid, (0, 1] (air over water, 20 C)
   double viscosity_ratio = 1.813e-5 / 1.002e-3;  // mu_gas / mu_liquid, (0, 1]
   double speed = 1.0;   // separation speed / v, [0, 10]: 0 holds the walls still (static tests)
-  // The Cahn-Hilliard diffusion length l_d = sqrt(M mu_l) / R, (0, 1]: it moves the contact line
-  // (as a slip length does) and is held fixed under grid refinement (Yue, Zhou & Feng 2010),
-  // so the mobility is M = l_d^2 / Ca in these units. 0.1 is the value of the scene
+  // The Cahn-Hilliard diffusion length l_d = sqrt(M mu_l) / R, (0, 1], at the interface width
+  // kMobilityReferenceWidth: it moves the contact line (as a slip length does); the mobility is
+  // M = l_d^2 / Ca in these units there, and MobilityScaling says how M follows eps. 0.1 is the value of the scene
   // dyn-contact-line-mobility with the smallest volume drift at Ca = 0.01 among those that bring S*
   // within 5 % of the quasi-static value at Ca = 0.001 (chosen without the volume constraint).
   double diffusion_length = 0.1;
@@ -58,6 +58,16 @@ void validate(const FlowParams& f);
 // liquid's equilibrium bulk shift), which w lets grow at low Ca, but its stiffer contact lines
 // can blow up (16 x 10 cells at Ca = 0.1, We = 720; l_d = 0.02 on 48 x 32), so w is the default.
 enum class MobilityWeight { constant, degenerate, degenerate_squared };
+
+// What the mobility holds fixed as eps falls with the grid. sharp_limit: the transport coefficient of
+// the model's sharp-interface limit, M for the constant weight (bulk diffusion; Yue, Zhou & Feng 2010)
+// and M eps for the degenerate ones, whose flux runs in the interface layer (surface diffusion; Lee,
+// Muench & Sueli 2016), so M = l_d^2 eps_ref / (Ca eps) there. fixed: M = l_d^2 / Ca at every width;
+// with a degenerate weight the layer's transport then vanishes with eps, and so does the diffusion
+// that moves the contact line: S* at Ca = 0.01 grows without a limit as eps falls (dyn-grid-study).
+enum class MobilityScaling { sharp_limit, fixed };
+// eps_ref / R, the width at which l_d is given: 1.5 dr of the coarse preset (48 columns, r_out 0.8).
+inline constexpr double kMobilityReferenceWidth = 0.025;
 
 // The viscous term: explicit Euler, whose time step stays under the viscous limit h^2 / (4 nu), or
 // implicit Euler (coupled in u_r and u_z; one more linear solve per step, 1.7 x the cost of a step on
@@ -89,9 +99,13 @@ struct GridParams {
   double cahn = 1.5;
   double cfl = 0.25;     // safety factor on every explicit time-step limit, (0, 1]
   MobilityWeight mobility_weight = MobilityWeight::degenerate;
+  MobilityScaling mobility_scaling = MobilityScaling::sharp_limit;
   ViscousScheme viscous = ViscousScheme::explicit_euler;
   VolumeConstraint volume = VolumeConstraint::interface_shift;
 };
+
+// The Cahn-Hilliard mobility M (dimensionless, see FlowParams::diffusion_length) at the interface width eps / R.
+double mobility(const FlowParams& f, const GridParams& g, double eps);
 
 // Grid presets in the thesis's style (Table 4-3 had 5040 / 10800 / 24300 cells).
 enum class GridLevel { coarse, medium, fine };
