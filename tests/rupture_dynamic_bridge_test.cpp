@@ -257,6 +257,25 @@ TEST(DynamicBridge, SquaredMobilityWeightKeepsMoreOfTheSharpVolume) {
   EXPECT_GT(r[1].rupture_distance, r[0].rupture_distance);
 }
 
+// A small Cahn-Hilliard update is applied: a drop near rest with a tiny mobility (l_d = 0.002 at
+// Ca = 1, M = 2e-6 at eps = 0.047 R) changes phi by about 1e-6 per step, which left the phi rows'
+// residual (then times the cell volume, ~1e-4) under the tolerance the mu rows set: phi stayed
+// bitwise the same for any such mobility (and without the update, without advection).
+TEST(DynamicBridge, SmallCahnHilliardUpdateIsApplied) {
+  std::vector<double> phi[2];
+  int k = 0;
+  for (double ld : {0.002, 0.001}) {
+    FlowCase c = static_drop(32);
+    c.flow.diffusion_length = ld;
+    DynamicBridge b(c);
+    for (int s = 0; s < 20; ++s) b.step();
+    phi[k++] = b.snapshot().phi;
+  }
+  double most = 0.0;
+  for (std::size_t i = 0; i < phi[0].size(); ++i) most = std::max(most, std::abs(phi[0][i] - phi[1][i]));
+  EXPECT_GT(most, 1e-7);  // measured 2.1e-5 (l_d 0.002 against 0.001)
+}
+
 // The mobility rule: l_d is given at the reference width; the degenerate weights hold M eps (their
 // layer's transport), the constant weight M itself, and `fixed` holds M for every weight.
 TEST(DynamicBridge, MobilityHoldsTheSharpLimitsTransport) {

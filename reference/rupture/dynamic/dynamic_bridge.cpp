@@ -405,6 +405,8 @@ struct DynamicBridge::Impl {
   // concave. A constant s = 2 (Shen & Yang 2010) leaves an O(s dt / eps^2) interfacial drag that at a
   // fixed cfl grows under refinement (6.6 x Lamb's damping of a drop on n = 32; with max(f'', 0):
   // 1.3 x). The wetting part of lap phi (`wet`) is explicit; the face weights w_f from the old phi.
+  // The phi rows are solved divided by V': left times V' (cells of 1e-4..1e-6 R^3), their residual sat
+  // under the tolerance set by the O(1) mu rows, and a small update (near equilibrium) went unapplied.
   void cahn_hilliard(double dt, const Field& vol_old, const Field& adv, const Field& wet) {
     const int nr = g.nr(), nz = g.nz(), N = nr * nz;
     const double e2 = eps * eps;
@@ -425,17 +427,17 @@ struct DynamicBridge::Impl {
         const int row = j * nr + i;
         const auto k = idx(i, j);
         const double V = g.volume()[k], ph = phi[k], s = std::max(3.0 * ph * ph - 1.0, 0.0);
-        t.emplace_back(2 * row, 2 * row, V);
+        t.emplace_back(2 * row, 2 * row, 1.0);
         t.emplace_back(2 * row + 1, 2 * row + 1, 1.0);
         t.emplace_back(2 * row + 1, 2 * row, -lambda * s / e2);
-        b(2 * row) = vol_old[k] * ph - dt * adv[k];
+        b(2 * row) = (vol_old[k] * ph - dt * adv[k]) / V;
         b(2 * row + 1) = lambda / e2 * (ph * ph * ph - ph - s * ph) - lambda * wet[k] / V;
       }
-    for (const auto& e : lap_mu) t.emplace_back(2 * e.row(), 2 * e.col() + 1, -dt * mobility * e.value());
-    for (const auto& e : lap_phi) {
-      const int i = e.row() % nr, j = e.row() / nr;
-      t.emplace_back(2 * e.row() + 1, 2 * e.col(), lambda * e.value() / g.volume()[idx(i, j)]);
-    }
+    auto volume_of_row = [&](int row) { return g.volume()[idx(row % nr, row / nr)]; };
+    for (const auto& e : lap_mu)
+      t.emplace_back(2 * e.row(), 2 * e.col() + 1, -dt * mobility * e.value() / volume_of_row(e.row()));
+    for (const auto& e : lap_phi)
+      t.emplace_back(2 * e.row() + 1, 2 * e.col(), lambda * e.value() / volume_of_row(e.row()));
     Eigen::SparseMatrix<double> A(2 * N, 2 * N);
     A.setFromTriplets(t.begin(), t.end());
     Eigen::VectorXd x(2 * N);
