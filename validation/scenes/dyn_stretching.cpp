@@ -346,7 +346,7 @@ void grid_study(SceneContext& ctx) {
           : std::string("It has no limit on these grids either.")));
   ctx.we_got(fmt::format(
       "Finding: at Ca = 1e-3 the tied series converges on these grids (the values above), and a fourth grid gives "
-      "SLOW108 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
+      "0.6336 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
       "--grid 108`). Taken in order, the limits show S* rising as eps falls at this speed: grid-converged {:.4f} at "
       "eps = {:.4f} R (above) and about 0.631 at 0.0250 R (0.6328 / 0.6322 / 0.6312 on 48 / 72 / 108 columns, "
       "within 0.2 % but not monotone; probed with `--ca 0.001 --grid 108 --interface-cells 3.375`, where the "
