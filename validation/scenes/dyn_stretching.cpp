@@ -188,9 +188,9 @@ constexpr double kProbedLimitAt0167 = 0.7154;
 
 // What the mobility holds as eps falls, and whether S* then has a sharp-interface limit: `held` and
 // `fixed_m` are the tied series with M eps and with M held; limit_wide, limit_mid the grid-converged S*
-// at eps_wide and eps_mid (this scene's fixed-width series).
+// at eps_wide and eps_mid (this scene's fixed-width series); the necks read at the gap neck_gap.
 std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_m, double limit_wide, double limit_mid,
-                                double eps_wide, double eps_mid) {
+                                double eps_wide, double eps_mid, double neck_gap) {
   const Convergence widths = richardson(limit_wide, limit_mid, kProbedLimitAt0167, eps_wide / eps_mid);
   const std::string verdict =
       widths.monotone ? fmt::format(
@@ -212,18 +212,26 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "--contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-scaling fixed`); taken in order, its grid-converged "
       "S* rose by about 0.035 each time eps fell by 1.5 (0.6753 / 0.7102 / 0.7463 at eps = 0.0375 / 0.0250 / "
       "0.0167 R, the report at 2ec2692), as a growth in log(1 / eps) would. Holding M eps instead (the default, "
-      "with l_d given at eps = {} R), the tied series {} ({:.4f}, above), and a fourth grid gives 0.7432 on 108 x "
+      "with l_d given at eps = {} R), the tied series ({:.4f}, above) {}, and a fourth grid gives 0.7432 on 108 x "
       "72 (probed with `--grid 108`). Taken in order (grid-converged at a fixed eps, then eps falling, as for the "
       "static bridge's pressure in dyn-static-bridge): {:.4f} at eps = {:.4f} R and {:.4f} at {:.4f} R (above), and "
       "{:.4f} at {:.4f} R (probed with `--grid 162 --interface-cells 3.375`): {}. At eps = dr, holding M eps is not "
       "enough: 0.7569 / 0.7627 / 0.7697 on 48 / 72 / 108 columns (probed with `--interface-cells 1`), as found "
       "before 3293d29 without the volume constraint (0.860 / 0.885 / 0.912); there the lattice potential's "
-      "pressure error grows with the neck's radius in cells (dyn-interface-pinning).",
-      fmt::join(fixed_m.s, " / "), kMobilityReferenceWidth,
+      "pressure error grows with the neck's radius in cells (dyn-interface-pinning). The tied series' own "
+      "Richardson value ({:.4f}) lies above the ordered limit: along it every grid resolves eps with the same 1.5 "
+      "cells, and that resolution error, {:+.4f} and {:+.4f} in S* at eps = {:.4f} and {:.4f} R (the 1.5 dr runs "
+      "against their widths' grid-converged S*), does not vanish with the grid. The neck at S = {} is {:.4f} / {:.4f} "
+      "/ {:.4f} on the tied grids with M eps held, against {:.4f} / {:.4f} / {:.4f} with M fixed: with M eps held it "
+      "changes by {:.1e}, then {:.1e}, so the check that it converges monotonically fails at that level.",
+      fmt::join(fixed_m.s, " / "), kMobilityReferenceWidth, fmt::join(held.s, " / "),
       held.conv.monotone
-          ? fmt::format("converges (ratio of differences {:.2f}, observed order {:.2f})", held.conv.q, held.conv.order)
+          ? fmt::format("converges: ratio of differences {:.2f}, observed order {:.2f}", held.conv.q, held.conv.order)
           : std::string("does not converge on these grids"),
-      fmt::join(held.s, " / "), limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_mid / 1.5, verdict);
+      limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_mid / 1.5, verdict, held.conv.limit,
+      held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide, eps_mid, neck_gap, held.neck[0], held.neck[1],
+      held.neck[2], fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0],
+      held.neck[2] - held.neck[1]);
 }
 
 void grid_study(SceneContext& ctx) {
@@ -328,7 +336,7 @@ void grid_study(SceneContext& ctx) {
       sharp.neck[0], sharp.neck[1], sharp.neck[2], sharp.neck_conv.q, sharp.neck_conv.order, sharp.neck_conv.limit,
       tied, describe(sharp_fixed), kNeckGap, sharp_fixed.neck[0], sharp_fixed.neck[1], sharp_fixed.neck[2], tied,
       describe(sharp_constant), tied, describe(sharp_slow), eps_wide, describe(wide_slow)));
-  ctx.we_got(sharp_limit_finding(sharp, sharp_fixed, wide.conv.limit, fixed.conv.limit, eps_wide, eps));
+  ctx.we_got(sharp_limit_finding(sharp, sharp_fixed, wide.conv.limit, fixed.conv.limit, eps_wide, eps, kNeckGap));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
       "Finding: the constant weight keeps M itself as eps falls (its sharp-interface limit is bulk diffusion, "
@@ -347,7 +355,8 @@ void grid_study(SceneContext& ctx) {
   ctx.we_got(fmt::format(
       "Finding: at Ca = 1e-3 the tied series converges on these grids (the values above), and a fourth grid gives "
       "0.6336 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
-      "--grid 108`). Taken in order, the limits show S* rising as eps falls at this speed: grid-converged {:.4f} at "
+      "--grid 108`; the finest grid above: {:.4f}). Taken in order, the limits show S* rising as eps falls at this "
+      "speed: grid-converged {:.4f} at "
       "eps = {:.4f} R (above) and about 0.631 at 0.0250 R (0.6328 / 0.6322 / 0.6312 on 48 / 72 / 108 columns, "
       "within 0.2 % but not monotone; probed with `--ca 0.001 --grid 108 --interface-cells 3.375`, where the "
       "mobility's scaling leaves M as it was). Two widths cannot show whether that rise stops; a third (162 columns "
@@ -357,7 +366,7 @@ void grid_study(SceneContext& ctx) {
       "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
       "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
       "above).",
-      wide_slow.conv.limit, eps_wide));
+      sharp_slow.s.back(), wide_slow.conv.limit, eps_wide));
   ctx.we_got(
       "Finding (probed at eps = dr, the default before, and before 3293d29): the neck's pinch-off is driven by "
       "Cahn-Hilliard diffusion, not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R "
