@@ -109,12 +109,17 @@ void resolved_interface(SceneContext& ctx, double t_end) {
   ctx.we_got(fmt::format(
       "With eps = 2 dr on n = {} / {} / {}: omega / omega_Rayleigh {:.4f} / {:.4f} / {:.4f} (ratio of differences "
       "{:.2f}, observed order {:.2f}, Richardson {:.4f}); gamma / gamma_Lamb {:.2f} / {:.2f} / {:.2f}; volume {:.2f} "
-      "/ {:.2f} / {:.2f} %. With eps = 2 dr the frequency converges to Rayleigh's and the damping falls toward "
+      "/ {:.2f} / {:.2f} %. With eps = 2 dr the frequency {} and the damping falls toward "
       "Lamb's rate under refinement; what remains at the default step is mostly the interfacial drag of the "
       "linearized double well (probed outside the report on n = 64: 1.51 x at cfl 0.25, 1.33 x at 0.125, and 1.15 x "
       "with the double well fully linearized, s = f'', a scheme that is not robust: with it the CLI's 16 x 11 test "
       "bridge ruptured within its first 20 steps).",
-      n[0], n[1], n[2], rw[0], rw[1], rw[2], c.q, c.order, c.limit, rg[0], rg[1], rg[2], rd[0], rd[1], rd[2]));
+      n[0], n[1], n[2], rw[0], rw[1], rw[2], c.q, c.order, c.limit, rg[0], rg[1], rg[2], rd[0], rd[1], rd[2],
+      std::abs(c.limit - 1.0) <= kAmplitude * kAmplitude
+          ? std::string("converges to Rayleigh's")
+          : fmt::format("converges toward {:+.1f} % off Rayleigh's at its observed order ({:+.1f} % at the formal first "
+                        "order)",
+                        100 * (c.limit - 1.0), 100 * (richardson_limit(rw[1], rw[2], 1.5, 1.0) - 1.0))));
 }
 
 // The Cahn-Hilliard diffusion's own share of the damping (it relaxes the P2 shape by moving liquid
@@ -235,7 +240,7 @@ void run(SceneContext& ctx) {
       "potential form -phi grad mu_c, and 0.16 / 0.43 / 0.55 x at Oh = 0.01 / 0.03 / 0.1; that scheme's own "
       "first-order time error is in those numbers, and it was not extrapolated.) The frequency extrapolated to dt -> "
       "0 is {} off Rayleigh's on n = 24, and {} on n = 32 at the default step: {:.2f} and {:.2f} times eps / a. The "
-      "error is first order in eps / a (so is the eps = 2 dr series below, which converges to Rayleigh's), and "
+      "error is first order in eps / a (so is the eps = 2 dr series below), and "
       "larger than the half of the Laplace-pressure error that the tolerance allows: the interface is thick for this "
       "drop (a = {:.1f} eps on n = 32). With eps = dr the frequency was 5.7 % low on n = 32 (the report at commit "
       "85144f9), where the lattice potential (dyn-interface-pinning) made its own error. The sharp volume changes by "
