@@ -64,7 +64,7 @@ enum class MobilityWeight { constant, degenerate, degenerate_squared };
 // and M eps for the degenerate ones, whose flux runs in the interface layer (surface diffusion; Lee,
 // Muench & Sueli 2016), so M = l_d^2 eps_ref / (Ca eps) there. fixed: M = l_d^2 / Ca at every width;
 // with a degenerate weight the layer's transport then vanishes with eps, and so does the diffusion
-// that moves the contact line: S* at Ca = 0.01 grows without a limit as eps falls (dyn-grid-study).
+// that moves the contact line: S* at Ca = 0.01 grew by a larger step at each refinement (dyn-grid-study).
 enum class MobilityScaling { sharp_limit, fixed };
 // eps_ref / R, the width at which l_d is given: 1.5 dr of the coarse preset (48 columns, r_out 0.8).
 inline constexpr double kMobilityReferenceWidth = 0.025;
