@@ -188,12 +188,13 @@ void run(const DynamicArgs& a) {
   out["viscosity_ratio"] = flow.viscosity_ratio;
   out["nr"] = grid.nr;
   out["nz"] = grid.nz;
-  out["interface_width"] = grid.cahn * grid.r_out / grid.nr;
+  const double eps = grid.cahn * grid.r_out / grid.nr;
+  out["interface_width"] = eps;
   out["diffusion_length"] = flow.diffusion_length;
   out["slip_length"] = flow.slip_length;
   out["mobility_weight"] = a.mobility_weight;
   out["mobility_scaling"] = a.mobility_scaling;
-  out["mobility"] = dyn::mobility(flow, grid, out["interface_width"].get<double>());
+  out["mobility"] = dyn::mobility(flow, grid, eps);
   out["viscous"] = a.viscous;
   out["volume_constraint"] = a.volume_constraint;
   out["initial_separation"] = s0;

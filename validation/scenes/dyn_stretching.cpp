@@ -109,16 +109,17 @@ void slow_stretching(SceneContext& ctx) {
       "stretching speed, draining the neck toward the more wetting sphere: TF_i rises as Ca falls (the values "
       "above). The thesis's FLUENT runs split the same way (Table 4-6: TF_j = 0.049 at Ca = 1e-3). With eps tied to "
       "dr, S* grows under refinement (dyn-grid-study), so an agreement in S* on 32 x 21 cells owes part to the grid. ";
-  got +=
+  got += fmt::format(
       "Finding: the contact lines move only by Cahn-Hilliard diffusion (no slip on the spheres), with the mobility "
-      "of a fixed diffusion length l_d (M = l_d^2 / Ca at eps = 0.025 R, with M eps held as eps changes: "
+      "of a fixed diffusion length l_d (M = l_d^2 / Ca at eps = {} R, with M eps held as eps changes: "
       "MobilityScaling). At low Ca that mobility is large, which brings S* to the "
       "quasi-static value but lets the liquid's equilibrium bulk shift (phi slightly above -1 in the gas) take "
       "liquid out of the sharp interface: the integral of (1 + phi) / 2 is conserved, its phi > 0 part is not "
       "(the amounts put back above, which grow as Ca falls). The volume constraint "
       "(VolumeConstraint::interface_shift, the default) puts that liquid back as a uniform normal shift of the "
       "interface after every step. Without it S* at Ca = 1e-4 fell 4.5 % under the quasi-static value for 30/30 "
-      "(0.574, the report at commit 8d81d20); the lost liquid was the cause. ";
+      "(0.574, the report at commit 8d81d20); the lost liquid was the cause. ",
+      kMobilityReferenceWidth);
   ctx.write_csv("dyn-slow-stretching.csv", cols);
   ctx.figure(fig);
   ctx.thesis_states("S* rises with Ca and approaches the quasi-static value (0.62 for V = 0.1, theta = 30) for Ca <= 1e-3 "
@@ -191,6 +192,7 @@ constexpr double kProbedLimitAt0167 = 0.7154;
 // at eps_wide and eps_mid (this scene's fixed-width series); the necks read at the gap neck_gap.
 std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_m, double limit_wide, double limit_mid,
                                 double eps_wide, double eps_mid, double neck_gap) {
+  const double eps_fine = eps_mid * (eps_mid / eps_wide);  // the probed width: one more step of the same ratio
   const Convergence widths = richardson(limit_wide, limit_mid, kProbedLimitAt0167, eps_wide / eps_mid);
   const std::string verdict =
       widths.monotone ? fmt::format(
@@ -228,7 +230,7 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       held.conv.monotone
           ? fmt::format("converges: ratio of differences {:.2f}, observed order {:.2f}", held.conv.q, held.conv.order)
           : std::string("does not converge on these grids"),
-      limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_mid / 1.5, verdict, held.conv.limit,
+      limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_fine, verdict, held.conv.limit,
       held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide, eps_mid, neck_gap, held.neck[0], held.neck[1],
       held.neck[2], fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0],
       held.neck[2] - held.neck[1]);
