@@ -21,7 +21,7 @@ using namespace wp::validation::rupture_scenes;
 using namespace wp::rupture;
 using namespace wp::rupture::dynamic;
 
-
+using ladder::bridge_grid;
 using ladder::Run;
 using ladder::stretch;
 
@@ -39,7 +39,7 @@ void slow_stretching(SceneContext& ctx) {
     const auto qs = YoungLaplaceBridge(angles(0.1, ti, tj)).rupture();
     std::vector<double> s, tf, drift, put_back, qsv(cas.size(), qs.rupture_distance);
     for (double ca : cas) {
-      const Run run = stretch(ti, tj, ca, nr, qs.rupture_distance);
+      const Run run = stretch(ti, tj, ca, qs.rupture_distance, bridge_grid(nr));
       s.push_back(run.r.rupture_distance), tf.push_back(run.r.transfer_fraction), drift.push_back(run.r.volume_drift);
       put_back.push_back(run.r.integral_drift);
     }
@@ -60,7 +60,7 @@ void slow_stretching(SceneContext& ctx) {
     if (ti == tj) {
       ctx.check_close("transfer fraction at the lowest Ca, " + name, qs.transfer_fraction, tf.back(), wp::core::Tolerance{0.02, 0.0},
                       "the symmetric split; 0.02 is the thesis's plotting precision of TF (Figs. 4-22..4-26)");
-      const double s_fine = stretch(ti, tj, cas.back(), finer, qs.rupture_distance).r.rupture_distance;
+      const double s_fine = stretch(ti, tj, cas.back(), qs.rupture_distance, bridge_grid(finer)).r.rupture_distance;
       ctx.check_true(
           fmt::format("S* at the lowest Ca approaches the quasi-static S* as the grid is refined ({} to {} columns, "
                       "eps tied to dr), {}",
@@ -82,7 +82,7 @@ void slow_stretching(SceneContext& ctx) {
       ctx.check_close("TF of sphere j at Ca = 1e-3 against the thesis's Navier-Stokes (Table 4-6, case 6), " + name,
                       kTable46TFj, 1.0 - tf[2], wp::core::Tolerance{0.02, 0.0},
                       "0.02: the thesis's plotting precision of TF (Figs. 4-22..4-26)");
-      const DynamicRupture fine = stretch(ti, tj, cas[2], finer, qs.rupture_distance).r;
+      const DynamicRupture fine = stretch(ti, tj, cas[2], qs.rupture_distance, bridge_grid(finer)).r;
       const double sf = fine.rupture_distance;
       const std::string where = (s[2] - kTable46S) * (sf - kTable46S) < 0.0 ? "between the two grids'"
                                 : sf > kTable46S                            ? "below both grids'"
@@ -149,15 +149,18 @@ double neck_at_gap(const std::vector<FlowState>& history, double gap) {
 
 // eps_fixed > 0: the interface width eps / R held fixed (the same diffuse-interface model on every
 // grid); 0: eps tied to dr at the default width, so that the model tends to its sharp-interface limit with the grid.
-GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs,
-                       MobilityWeight weight = GridParams{}.mobility_weight, double ca = 1e-2, double neck_gap = 0.0,
-                       MobilityScaling scaling = GridParams{}.mobility_scaling) {
+// `model` gives the mobility's weight and scaling (its grid and width are the series').
+GridSeries grid_series(const std::vector<int>& grids, double eps_fixed, double s_qs, double ca = 1e-2,
+                       double neck_gap = 0.0, const GridParams& model = {}) {
   GridSeries g;
   RuptureOptions opt;
   opt.progress_every = 5;
   for (int n : grids) {
-    const double cahn = eps_fixed > 0.0 ? eps_fixed / (GridParams{}.r_out / n) : GridParams{}.cahn;
-    const Run run = stretch(30, 30, ca, n, s_qs, FlowParams{}.diffusion_length, weight, cahn, opt, scaling);
+    GridParams grid = bridge_grid(n);
+    grid.mobility_weight = model.mobility_weight;
+    grid.mobility_scaling = model.mobility_scaling;
+    if (eps_fixed > 0.0) grid.cahn = eps_fixed / (grid.r_out / n);
+    const Run run = stretch(30, 30, ca, s_qs, grid, FlowParams{}.diffusion_length, opt);
     g.s.push_back(run.r.rupture_distance), g.cells.push_back(run.r.cells), g.secs.push_back(run.seconds);
     g.steps.push_back(static_cast<double>(run.r.steps)), g.drift.push_back(run.r.volume_drift);
     g.put_back.push_back(run.r.integral_drift);
@@ -251,20 +254,20 @@ void grid_study(SceneContext& ctx) {
   // The sharp-interface limit: eps = 1.5 dr (the default) on 32 x 21 and the coarse and medium presets,
   // with the neck at a gap every grid's bridge reaches unbroken (the coarsest ruptures at about 0.69).
   constexpr double kNeckGap = 0.65;
-  const GridSeries sharp =
-      grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, GridParams{}.mobility_weight, 1e-2, kNeckGap);
+  const GridSeries sharp = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, 1e-2, kNeckGap);
   // The same at Ca = 1e-3 (We = 0.07), the upper end of the thesis's quasi-static zone (4.8.3.2).
-  const GridSeries sharp_slow =
-      grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, GridParams{}.mobility_weight, 1e-3);
-  const GridSeries wide_slow =
-      grid_series({32, coarse, medium}, eps_wide, qs.rupture_distance, GridParams{}.mobility_weight, 1e-3);
+  const GridSeries sharp_slow = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, 1e-3);
+  const GridSeries wide_slow = grid_series({32, coarse, medium}, eps_wide, qs.rupture_distance, 1e-3);
   // The same with the mobility M itself held (MobilityScaling::fixed, the default before): the degenerate
   // weight's layer transport M eps then falls with eps.
-  const GridSeries sharp_fixed = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance,
-                                             GridParams{}.mobility_weight, 1e-2, kNeckGap, MobilityScaling::fixed);
+  GridParams fixed_m;
+  fixed_m.mobility_scaling = MobilityScaling::fixed;
+  const GridSeries sharp_fixed = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, 1e-2, kNeckGap, fixed_m);
   // The same with a constant mobility (Yue, Zhou & Feng 2010 find the sharp-interface limit for it
   // at a fixed l_d), whose large halo the volume constraint puts back.
-  const GridSeries sharp_constant = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, MobilityWeight::constant);
+  GridParams constant_m;
+  constant_m.mobility_weight = MobilityWeight::constant;
+  const GridSeries sharp_constant = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, 1e-2, 0.0, constant_m);
   std::vector<double> err;
   for (double v : fixed.s) err.push_back(std::abs(v - fixed.conv.limit));
   ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
@@ -406,7 +409,9 @@ void contact_line_mobility(SceneContext& ctx) {
       std::vector<double> s, drift;
       for (double ld : lds) {
         try {
-          const Run run = stretch(30, 30, 1e-2, nr, qs.rupture_distance, ld, weight);
+          GridParams grid = bridge_grid(nr);
+          grid.mobility_weight = weight;
+          const Run run = stretch(30, 30, 1e-2, qs.rupture_distance, grid, ld);
           s.push_back(run.r.rupture_distance), drift.push_back(run.r.integral_drift);
           held = std::max(held, run.r.volume_drift);
         } catch (const wp::core::SolverError& e) {  // part of the finding: the run and its failure are reported

@@ -154,8 +154,8 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // A bridge between spheres with angles ti, tj (deg) stretched to rupture from the Young-Laplace
 // equilibrium at 0.8 s_qs, with its wall time: `stretch_case` for any volume, flow and grid;
-// `stretch` for V = 0.1 and water at R = 1 mm (We = Ca^2 / Oh^2) on nr x 2 nr / 3 cells (diffusion length l_d, the
-// mobility's weight, interface width cahn * dr; the defaults of FlowParams / GridParams if not given).
+// `stretch` for V = 0.1 and water at R = 1 mm (We = Ca^2 / Oh^2) on the grid g (`bridge_grid`: nr x 2 nr / 3
+// cells) with the diffusion length l_d.
 struct Run {
   rupture::dynamic::DynamicRupture r;
   double seconds;
@@ -168,22 +168,21 @@ inline Run stretch_case(double volume, double ti, double tj, double s_qs, const 
       dyn::sphere_bridge_case(volume, core::deg_to_rad(ti), core::deg_to_rad(tj), 0.8 * s_qs, f, g), opt);
   return {std::move(r), seconds_since(t0)};
 }
-inline Run stretch(double ti, double tj, double ca, int nr, double s_qs,
+// GridParams' defaults on nr x 2 nr / 3 cells.
+inline rupture::dynamic::GridParams bridge_grid(int nr) {
+  rupture::dynamic::GridParams g;
+  g.nr = nr;
+  g.nz = 2 * nr / 3;
+  return g;
+}
+inline Run stretch(double ti, double tj, double ca, double s_qs, const rupture::dynamic::GridParams& g,
                    double l_d = rupture::dynamic::FlowParams{}.diffusion_length,
-                   rupture::dynamic::MobilityWeight weight = rupture::dynamic::GridParams{}.mobility_weight,
-                   double cahn = rupture::dynamic::GridParams{}.cahn, const rupture::dynamic::RuptureOptions& opt = {},
-                   rupture::dynamic::MobilityScaling scaling = rupture::dynamic::GridParams{}.mobility_scaling) {
+                   const rupture::dynamic::RuptureOptions& opt = {}) {
   namespace dyn = rupture::dynamic;
   dyn::FlowParams f;
   f.ca = ca;
   f.we = dyn::thesis::water_weber(ca);
   f.diffusion_length = l_d;
-  dyn::GridParams g;
-  g.nr = nr;
-  g.nz = 2 * nr / 3;
-  g.mobility_weight = weight;
-  g.cahn = cahn;
-  g.mobility_scaling = scaling;
   return stretch_case(0.1, ti, tj, s_qs, f, g, opt);
 }
 
@@ -201,9 +200,7 @@ inline Run stretch_at(double volume, double ti, double tj, double ca, double we,
   f.ca = ca;
   f.we = we;
   f.bond = bond;
-  dyn::GridParams g;
-  g.nr = nr;
-  g.nz = 2 * nr / 3;
+  dyn::GridParams g = bridge_grid(nr);
   g.viscous = dyn::ViscousScheme::implicit_euler;
   return stretch_case(volume, ti, tj, s_qs, f, g, opt);
 }

@@ -97,7 +97,7 @@ void tables_4_5_6(SceneContext& ctx) {
       const GridRuns th = thesis_series(data, tj, ca);
       GridRuns ns;
       for (int nr : grids) {
-        const ladder::Run run = ladder::stretch(30, tj, ca, nr, s_qs);
+        const ladder::Run run = ladder::stretch(30, tj, ca, s_qs, ladder::bridge_grid(nr));
         ns.cells.push_back(run.r.cells), ns.s.push_back(run.r.rupture_distance);
         ns.tf.push_back(1.0 - run.r.transfer_fraction), ns.secs.push_back(run.seconds);
       }
