@@ -134,6 +134,18 @@ TEST(DynamicBridge, StaticBridgeKeepsTheYoungLaplaceEquilibrium) {
   EXPECT_NEAR(b.midplane_force(), eq.force, 0.015 * eq.force);
 }
 
+// The neck is read between the grid rows. The symmetric bridge's neck lies on the midplane, halfway
+// between the two middle rows of an even nz, where the smallest row alone reads it r'' dz^2 / 8 = 2.8e-4
+// too wide on 24 x 16 cells; the parabola through the rows about it leaves 5e-5 (the crossing of
+// phi = 0 interpolated along the rows), so 1e-4 is well under the rows' own error.
+TEST(DynamicBridge, NeckIsReadBetweenGridRows) {
+  const YoungLaplaceBridge yl(symmetric_bridge(0.1, pi / 6));
+  const Profile prof = yl.profile(yl.equilibrium(0.4), 2001);
+  const double neck = *std::min_element(prof.r.begin(), prof.r.end());
+  const DynamicBridge b(sphere_bridge(24, 0.0, 1e-2));
+  EXPECT_NEAR(b.state().neck_radius, neck, 1e-4);
+}
+
 // Without the volume constraint the scheme conserves integral (1 + phi) / 2 exactly on the
 // stretching grid (round-off only), and the same run twice gives bitwise the same fields. 40 steps
 // reach S = 1.25, past rupture (about 0.7); on these 16 x 10 cells at We = 720 the retracting drops

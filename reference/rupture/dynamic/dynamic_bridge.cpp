@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -704,6 +707,23 @@ struct DynamicBridge::Impl {
     return g.r_out();
   }
 
+  // The neck: the smallest radius of phi = 0, from the parabola through the radii of the row where it is
+  // smallest and its two neighbours (the rows sample the meridian dz apart; the smallest row alone
+  // misses the minimum by up to r'' dz^2 / 8), and the axial position of that row's centre.
+  std::pair<double, double> neck() const {
+    int m = 0;
+    std::vector<double> r(static_cast<std::size_t>(g.nz()));
+    for (int j = 0; j < g.nz(); ++j)
+      if ((r[static_cast<std::size_t>(j)] = row_interface(j)) < r[static_cast<std::size_t>(m)]) m = j;
+    const auto k = static_cast<std::size_t>(m);
+    double radius = r[k];
+    if (m > 0 && m + 1 < g.nz() && radius > 0.0) {
+      const double lo = r[k - 1], hi = r[k + 1], curvature = lo - 2.0 * radius + hi;
+      if (curvature > 0.0) radius = std::max(radius - (hi - lo) * (hi - lo) / (8.0 * curvature), 0.0);
+    }
+    return {radius, g.zc()[idx(0, m)]};
+  }
+
   // The part of a cell on the liquid side of phi = 0: the signed distance of its centre from the
   // interface read off the tanh profile, d = sqrt(2) eps atanh(phi), over the cell size.
   double sharp_fraction(std::size_t k) const {
@@ -739,11 +759,9 @@ struct DynamicBridge::Impl {
     s.time = time;
     s.separation = g.gap();
     s.step = steps;
-    s.neck_radius = 1e300;
+    std::tie(s.neck_radius, s.neck_z) = neck();
     double bulk = 0.0;
     for (int j = 0; j < g.nz(); ++j) {
-      const double r0 = row_interface(j);
-      if (r0 < s.neck_radius) s.neck_radius = r0, s.neck_z = g.zc()[idx(0, j)];
       for (int i = 0; i < g.nr(); ++i) {
         const auto k = idx(i, j);
         const double V = 2.0 * pi * g.volume()[k];
