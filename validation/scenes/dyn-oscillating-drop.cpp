@@ -85,11 +85,12 @@ std::string damping_reason() {
                      damping_tolerance() / 2);
 }
 
-// eps = 2 dr, so that the tanh profile is resolved (rungs 3 and 4 need it), on n = 24 / 36 / 54
-// (ratio 1.5) at the default step: the frequency's order and Richardson limit, and the damping.
+// eps = 2 dr, so that the tanh profile is resolved (rungs 3 and 4 need it), on n = 24 / 36 / 54 / 81
+// (ratio 1.5) at the default step: the frequency's order and Richardson limit from the finest three
+// (and from the coarsest three, to show the order settling), and the damping.
 void resolved_interface(SceneContext& ctx, double t_end) {
   const double w = omega_rayleigh(), g = gamma_lamb();
-  std::vector<double> n{24, 36, 54}, rw, rg, rd;
+  std::vector<double> n{24, 36, 54, 81}, rw, rg, rd;
   for (double k : n) {
     const OscRun r = run_oscillation(static_cast<int>(k), 0.25, t_end, 2.0);
     rw.push_back(r.fit.omega / w), rg.push_back(r.fit.gamma / g), rd.push_back(100 * r.drift);
@@ -100,26 +101,31 @@ void resolved_interface(SceneContext& ctx, double t_end) {
               "fitted / linear theory", true, false,
               {{"omega / omega_Rayleigh", "resolved-interface.csv", "n (cells per R)", "omega / omega_Rayleigh (-)", "points"},
                {"gamma / gamma_Lamb", "resolved-interface.csv", "n (cells per R)", "gamma / gamma_Lamb (-)", "points"}}});
-  const Convergence c = richardson(rw[0], rw[1], rw[2], 1.5);
-  ctx.check_close("frequency with eps = 2 dr: Richardson limit of n = 24 / 36 / 54", 1.0, c.limit,
-                  {0.0, kAmplitude * kAmplitude},
-                  "omega / omega_Rayleigh: the O(d0^2) finite-amplitude shift once the O(eps / a) error is extrapolated out");
-  ctx.check_close("damping with eps = 2 dr, n = 54, cfl = 0.25", 1.0, rg[2], {0.0, damping_tolerance()},
+  const Convergence coarse = richardson(rw[0], rw[1], rw[2], 1.5), c = richardson(rw[1], rw[2], rw[3], 1.5);
+  ctx.check_close(
+      "frequency with eps = 2 dr: Richardson limit of n = 36 / 54 / 81", 1.0, c.limit, {0.0, kAmplitude * kAmplitude},
+      "omega / omega_Rayleigh: the O(d0^2) finite-amplitude shift once the O(eps / a) error is extrapolated out");
+  ctx.check_close("damping with eps = 2 dr, n = 81, cfl = 0.25", 1.0, rg[3], {0.0, damping_tolerance()},
                   "gamma / gamma_Lamb: " + damping_reason());
   ctx.we_got(fmt::format(
-      "With eps = 2 dr on n = {} / {} / {}: omega / omega_Rayleigh {:.4f} / {:.4f} / {:.4f} (ratio of differences "
-      "{:.2f}, observed order {:.2f}, Richardson {:.4f}); gamma / gamma_Lamb {:.2f} / {:.2f} / {:.2f}; volume {:.2f} "
-      "/ {:.2f} / {:.2f} %. With eps = 2 dr the frequency {} and the damping falls toward "
+      "With eps = 2 dr on n = {} / {} / {} / {}: omega / omega_Rayleigh {:.4f} / {:.4f} / {:.4f} / {:.4f}; from the "
+      "finest three the ratio of differences is {:.2f}, the observed order {:.2f} and the Richardson limit {:.4f} "
+      "(from the coarsest three {:.2f}, {:.2f} and {:.4f}: the order settles toward the first order of the "
+      "diffuse interface's O(eps / a) error as the grid enters the asymptotic range); gamma / gamma_Lamb {:.2f} / "
+      "{:.2f} / {:.2f} / {:.2f}; volume {:.2f} / {:.2f} / {:.2f} / {:.2f} %. With eps = 2 dr the frequency {} and "
+      "the damping falls toward "
       "Lamb's rate under refinement; what remains at the default step is mostly the interfacial drag of the "
       "linearized double well (probed outside the report on n = 64: 1.51 x at cfl 0.25, 1.33 x at 0.125, and 1.15 x "
       "with the double well fully linearized, s = f'', a scheme that is not robust: with it the CLI's 16 x 11 test "
       "bridge ruptured within its first 20 steps).",
-      n[0], n[1], n[2], rw[0], rw[1], rw[2], c.q, c.order, c.limit, rg[0], rg[1], rg[2], rd[0], rd[1], rd[2],
+      n[0], n[1], n[2], n[3], rw[0], rw[1], rw[2], rw[3], c.q, c.order, c.limit, coarse.q, coarse.order, coarse.limit,
+      rg[0], rg[1], rg[2], rg[3], rd[0], rd[1], rd[2], rd[3],
       std::abs(c.limit - 1.0) <= kAmplitude * kAmplitude
           ? std::string("converges to Rayleigh's")
-          : fmt::format("converges toward {:+.1f} % off Rayleigh's at its observed order ({:+.1f} % at the formal first "
-                        "order)",
-                        100 * (c.limit - 1.0), 100 * (richardson_limit(rw[1], rw[2], 1.5, 1.0) - 1.0))));
+          : fmt::format(
+                "converges toward {:+.1f} % off Rayleigh's at its observed order ({:+.1f} % at the formal first "
+                "order)",
+                100 * (c.limit - 1.0), 100 * (richardson_limit(rw[2], rw[3], 1.5, 1.0) - 1.0))));
 }
 
 // The Cahn-Hilliard diffusion's own share of the damping (it relaxes the P2 shape by moving liquid
@@ -240,8 +246,11 @@ void run(SceneContext& ctx) {
       "potential form -phi grad mu_c, and 0.16 / 0.43 / 0.55 x at Oh = 0.01 / 0.03 / 0.1; that scheme's own "
       "first-order time error is in those numbers, and it was not extrapolated.) The frequency extrapolated to dt -> "
       "0 is {} off Rayleigh's on n = 24, and {} on n = 32 at the default step: {:.2f} and {:.2f} times eps / a. The "
-      "error is first order in eps / a (so is the eps = 2 dr series below), and "
-      "larger than the half of the Laplace-pressure error that the tolerance allows: the interface is thick for this "
+      "error is about first order in eps / a (so is the eps = 2 dr series below; probed outside the report at the "
+      "default width and l_d on n = 48 / 64 / 96 it is -6.34 / -5.10 / -3.83 %, -0.71 / -0.76 / -0.86 times eps / a, "
+      "close to 1.3 % + 0.56 eps / a over n = 24..96: a part that does not fall with eps once M eps is held, and "
+      "l_d -> 0 gave no limit, the frozen interface growing unstable on n >= 64), and larger than the half of the "
+      "Laplace-pressure error that the tolerance allows: the interface is thick for this "
       "drop (a = {:.1f} eps on n = 32). With eps = dr the frequency was 5.7 % low on n = 32 (the report at commit "
       "85144f9), where the lattice potential (dyn-interface-pinning) made its own error. The sharp volume changes by "
       "{} over the run on n = 32, held by the volume constraint, which puts back {} of the liquid (mobility {:.1e} "
