@@ -25,6 +25,7 @@ struct OscRun {
   DampedOscillation fit;
   double drift = 0.0, wall = 0.0;
   double put_back = 0.0;  // the liquid the volume constraint put back: the change of integral (1 + phi) / 2
+  double mobility = 0.0;  // the Cahn-Hilliard mobility M of the run
   long steps = 0;
   std::vector<double> t, d;
 };
@@ -51,6 +52,7 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
   OscRun r;
   r.n = n;
   r.cfl = cfl;
+  r.mobility = mobility(c.flow, c.grid, c.grid.cahn * c.grid.r_out / n);  // eps = cahn dr, dr = r_out / n
   const double v0 = b.state().sharp_volume, l0 = b.state().liquid_volume, every = t_end / 400;
   double next = 0.0;
   while (b.state().time < t_end) {
@@ -259,7 +261,7 @@ void run(SceneContext& ctx) {
       "8d81d20): that shrinkage had hidden part of the frequency error.",
       grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].fit.omega / w - 1),
       (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), 1.0 / eps_a(32), pc(grids[1].drift),
-      pc(grids[1].put_back), mobility(flow(), GridParams{}, GridParams{}.cahn / 32.0)));
+      pc(grids[1].put_back), grids[1].mobility));
 
   // at eps = dr (dr = R / n): not loosened when the default width became 1.5 dr
   const double tol32 = 1.0 / (2 * 32 * kRadius) + kAmplitude * kAmplitude, tol24 = 1.0 / (2 * 24 * kRadius) + kAmplitude * kAmplitude;
