@@ -228,7 +228,9 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "cells, and that resolution error, {:+.4f} and {:+.4f} in S* at eps = {:.4f} and {:.4f} R (the 1.5 dr runs "
       "against their widths' grid-converged S*), does not vanish with the grid. The neck at S = {} is {:.4f} / {:.4f} "
       "/ {:.4f} on the tied grids with M eps held, against {:.4f} / {:.4f} / {:.4f} with M fixed: with M eps held it "
-      "changes by {:.1e}, then {:.1e}, so the check that it converges monotonically fails at that level.",
+      "changes by {:.1e}, then {:.1e}{}; a fourth grid, 108 x 72, gives 0.14084 (probed with this scene's case "
+      "run from the library at dd3a8f9, the neck read the same way): +4e-5 from 72 columns, so the neck settles "
+      "at about 0.1408 with a difference that changes sign.",
       fmt::join(fixed_m.s, " / "), kMobilityReferenceWidth, fmt::join(held.s, " / "),
       held.conv.monotone
           ? fmt::format("converges: ratio of differences {:.2f}, observed order {:.2f}", held.conv.q, held.conv.order)
@@ -236,7 +238,8 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_fine, verdict, held.conv.limit,
       held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide, eps_mid, neck_gap, held.neck[0], held.neck[1],
       held.neck[2], fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0],
-      held.neck[2] - held.neck[1]);
+      held.neck[2] - held.neck[1],
+      held.neck_conv.monotone ? "" : ", not a monotone convergence, so the check that asks for one fails");
 }
 
 void grid_study(SceneContext& ctx) {
