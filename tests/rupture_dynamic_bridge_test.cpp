@@ -136,8 +136,8 @@ TEST(DynamicBridge, StaticBridgeKeepsTheYoungLaplaceEquilibrium) {
 
 // The neck is read between the grid rows. The symmetric bridge's neck lies on the midplane, halfway
 // between the two middle rows of an even nz, where the smallest row alone reads it r'' dz^2 / 8 = 2.8e-4
-// too wide on 24 x 16 cells; the parabola through the rows about it leaves 5e-5 (the crossing of
-// phi = 0 interpolated along the rows), so 1e-4 is well under the rows' own error.
+// too wide on 24 x 16 cells; the parabola through the rows about it leaves 5e-5, an offset of the initial
+// field that stays 4e-5 on 48 and 72 columns, so 1e-4 is well under the rows' own error.
 TEST(DynamicBridge, NeckIsReadBetweenGridRows) {
   const YoungLaplaceBridge yl(symmetric_bridge(0.1, pi / 6));
   const Profile prof = yl.profile(yl.equilibrium(0.4), 2001);

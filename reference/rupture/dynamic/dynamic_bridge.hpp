@@ -138,9 +138,8 @@ struct FlowState {
   double separation = 0.0;       // current gap / R
   double liquid_volume = 0.0;    // integral of (1 + phi) / 2, / R^3 (without a volume constraint conserved to round-off until dissolved liquid reaches the outlet)
   double sharp_volume = 0.0;     // volume where phi > 0 (what a sharp interface encloses; held by VolumeConstraint::interface_shift)
-  double neck_radius =
-      0.0;              // smallest radius of phi = 0 (a parabola through the rows about the smallest); 0 after rupture
-  double neck_z = 0.0;  // the axis position of the grid row with the smallest radius
+  double neck_radius = 0.0;      // smallest radius of phi = 0 (parabola through three rows); 0 after rupture
+  double neck_z = 0.0;           // axis position of the row with the smallest radius
   double max_speed = 0.0;        // max |u| / v
   double kinetic_energy = 0.0;   // sum of rho |u|^2 / 2 dV (dimensionless, / (rho_l v^2 R^3))
   double liquid_pressure = 0.0;  // mean pressure over the bulk liquid (phi > 0.9), / (sigma / R)
