@@ -18,6 +18,7 @@ using wp::core::pi;
 
 constexpr double kRadius = 0.35, kAmplitude = 0.1;  // r = a (1 + d P2(cos theta)), a half drop on the lower mirror
 constexpr double kCa = 0.01, kWe = 1.0, kDiffusion = 0.002;  // Oh = Ca / sqrt(We) = 0.01
+constexpr double kBox = 1.0;                                 // the mirror box's height and radius (R)
 
 struct OscRun {
   int n = 0;
@@ -43,7 +44,7 @@ double gamma_lamb() { return lamb_damping_rate(2, kRadius, kCa / kWe); }  // nu 
 
 // Runs to t_end, sampling d = (pole height - equator radius) / (3 a / 2) (the P2 amplitude) 400 times.
 OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams{}.cahn, double l_d = kDiffusion) {
-  FlowCase c = mirror_box(1.0, 1.0, n, n, sphere_drop(kRadius, -0.5, kAmplitude));
+  FlowCase c = mirror_box(kBox, kBox, n, n, sphere_drop(kRadius, -kBox / 2, kAmplitude));
   c.flow = flow(l_d);
   c.grid.cfl = cfl;
   c.grid.cahn = cahn;
@@ -59,7 +60,7 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
     if (b.state().time >= next) {
       const FlowSnapshot s = b.snapshot();
       r.t.push_back(s.state.time);
-      r.d.push_back((column_crossing(s, 0) + 0.5 - row_crossing(s, 0)) / (1.5 * kRadius));
+      r.d.push_back((column_crossing(s, 0) + kBox / 2 - row_crossing(s, 0)) / (1.5 * kRadius));
       next += every;
     }
     b.step(t_end);
@@ -75,7 +76,7 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
 // First-order extrapolation to dt -> 0 from a rate at a step and at half that step.
 double to_zero_step(double at_step, double at_half_step) { return 2.0 * at_half_step - at_step; }
 
-double eps_a(int n) { return GridParams{}.cahn / (n * kRadius); }  // eps / a at the default width (dr = R / n)
+double eps_a(int n) { return GridParams{}.cahn * kBox / (n * kRadius); }  // eps / a at the default width
 
 std::string name(const OscRun& r) { return fmt::format("n{}-cfl{}", r.n, r.cfl); }
 
@@ -112,8 +113,8 @@ void resolved_interface(SceneContext& ctx, double t_end) {
   ctx.we_got(fmt::format(
       "With eps = 2 dr on n = {} / {} / {} / {}: omega / omega_Rayleigh {:.4f} / {:.4f} / {:.4f} / {:.4f}; from the "
       "finest three the ratio of differences is {:.2f}, the observed order {:.2f} and the Richardson limit {:.4f} "
-      "(from the coarsest three {:.2f}, {:.2f} and {:.4f}: the order settles toward the first order of the "
-      "diffuse interface's O(eps / a) error as the grid enters the asymptotic range); gamma / gamma_Lamb {:.2f} / "
+      "(from the coarsest three {:.2f}, {:.2f} and {:.4f}: the order moves {} the first order of the diffuse "
+      "interface's O(eps / a) error as the grids refine); gamma / gamma_Lamb {:.2f} / "
       "{:.2f} / {:.2f} / {:.2f}; volume {:.2f} / {:.2f} / {:.2f} / {:.2f} %. With eps = 2 dr the frequency {} and "
       "the damping falls toward "
       "Lamb's rate under refinement; what remains at the default step is mostly the interfacial drag of the "
@@ -121,7 +122,8 @@ void resolved_interface(SceneContext& ctx, double t_end) {
       "with the double well fully linearized, s = f'', a scheme that is not robust: with it the CLI's 16 x 11 test "
       "bridge ruptured within its first 20 steps).",
       n[0], n[1], n[2], n[3], rw[0], rw[1], rw[2], rw[3], c.q, c.order, c.limit, coarse.q, coarse.order, coarse.limit,
-      rg[0], rg[1], rg[2], rg[3], rd[0], rd[1], rd[2], rd[3],
+      std::abs(c.order - 1.0) < std::abs(coarse.order - 1.0) ? "toward" : "away from", rg[0], rg[1], rg[2], rg[3],
+      rd[0], rd[1], rd[2], rd[3],
       std::abs(c.limit - 1.0) <= kAmplitude * kAmplitude
           ? std::string("converges to Rayleigh's")
           : fmt::format(

@@ -712,13 +712,11 @@ struct DynamicBridge::Impl {
   // misses the minimum by up to r'' dz^2 / 8), and the axial position of that row's centre.
   std::pair<double, double> neck() const {
     int m = 0;
-    std::vector<double> r(static_cast<std::size_t>(g.nz()));
-    for (int j = 0; j < g.nz(); ++j)
-      if ((r[static_cast<std::size_t>(j)] = row_interface(j)) < r[static_cast<std::size_t>(m)]) m = j;
-    const auto k = static_cast<std::size_t>(m);
-    double radius = r[k];
+    double radius = row_interface(0);
+    for (int j = 1; j < g.nz(); ++j)
+      if (const double rj = row_interface(j); rj < radius) radius = rj, m = j;
     if (m > 0 && m + 1 < g.nz() && radius > 0.0) {
-      const double lo = r[k - 1], hi = r[k + 1], curvature = lo - 2.0 * radius + hi;
+      const double lo = row_interface(m - 1), hi = row_interface(m + 1), curvature = lo - 2.0 * radius + hi;
       if (curvature > 0.0) radius = std::max(radius - (hi - lo) * (hi - lo) / (8.0 * curvature), 0.0);
     }
     return {radius, g.zc()[idx(0, m)]};
