@@ -3,6 +3,8 @@
 // position against the exact model, for equal and unequal angles and with gravity.
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "framework/convergence.hpp"
 #include "framework/scene.hpp"
@@ -94,54 +96,78 @@ double pressure_for_neck(const Case& k, const Meniscus& a, double neck) {
   return a.pressure + (b.pressure - a.pressure) * (neck - a.neck) / (b.neck - a.neck);
 }
 
-// The sharp-interface limit of the pressure taken in order: at each of three widths (1.5 dr of 24 /
-// 36 / 54 columns) the pressure on three grids (eps / dr = 1.5, 2.25, 3.375; 121.5 -> 122 columns)
-// and its grid-converged (Richardson) value, then those values extrapolated to eps -> 0.
-std::string ordered_limit(SceneContext& ctx, const Case& k) {
-  const double p_yl = meniscus(k, 0.1).pressure, r_out = GridParams{}.r_out;
-  const std::string name = fmt::format("theta {:.0f}/{:.0f}", k.ti, k.tj);
+// The sharp-interface limit taken in order: at each of three widths, eps = 1.5 dr of the `coarsest`
+// columns (ratio 1.5), the value on n0, r n0 and r^2 n0 columns (r = grid_ratio) at that fixed eps and its
+// grid-converged (Richardson) value, then those values extrapolated to eps -> 0.
+struct LimitStudy {
+  std::string what;       // the checks' subject, e.g. "pressure, theta 30/30"
+  std::string symbol;     // the value's name in the text, e.g. "P"
+  std::string reference;  // what gives the exact value, e.g. "Young-Laplace"
+  double exact;
+  std::vector<int> coarsest;
+  double grid_ratio;
+  std::function<double(int nr, double cahn)> value;
+  std::string csv;
+};
+
+std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
+  const double r_out = GridParams{}.r_out, r = s.grid_ratio;
+  const double eps_ratio = static_cast<double>(s.coarsest[1]) / s.coarsest[0];
   std::vector<double> widths, limits, grid_gci;
   std::string series;
-  for (int n0 : {24, 36, 54}) {
+  for (int n0 : s.coarsest) {
     const double eps = GridParams{}.cahn * r_out / n0;
-    const std::vector<int> grids{n0, 3 * n0 / 2, static_cast<int>(std::lround(2.25 * n0))};
-    std::vector<double> p;
-    for (int n : grids) p.push_back(hold(k, n, eps * n / r_out).pressure);
-    const Convergence g = richardson(p[0], p[1], p[2], 1.5);
-    ctx.check_true(
-        fmt::format("pressure, {}, eps = {:.4f} R fixed: monotone convergence under grid refinement (eps / dr "
-                    "= 1.5, 2.25, 3.375)",
-                    name, eps),
-        "> 1", g.q, g.monotone, "Richardson extrapolation needs monotone convergence");
+    const std::vector<int> grids{n0, static_cast<int>(std::lround(r * n0)), static_cast<int>(std::lround(r * r * n0))};
+    std::vector<double> v;
+    for (int n : grids) v.push_back(s.value(n, eps * n / r_out));
+    const Convergence g = richardson(v[0], v[1], v[2], r);
+    const double c0 = GridParams{}.cahn;
+    ctx.check_true(fmt::format("{}, eps = {:.4f} R fixed: monotone convergence under grid refinement (eps / dr = "
+                               "{:.4g}, {:.4g}, {:.4g})",
+                               s.what, eps, c0, c0 * r, c0 * r * r),
+                   "> 1", g.q, g.monotone, "Richardson extrapolation needs monotone convergence");
     widths.push_back(eps), limits.push_back(g.limit), grid_gci.push_back(g.gci);
-    series += fmt::format(
-        "eps = {:.4f} R: P = {:.4f} / {:.4f} / {:.4f} on {} / {} / {} columns ({}); ", eps, p[0], p[1], p[2], grids[0],
-        grids[1], grids[2],
-        g.monotone ? fmt::format("observed order {:.2f}, grid-converged P = {:.4f}, GCI {:.2f} %", g.order, g.limit,
-                                 100 * g.gci)
-                   : std::string("not monotone: the finest grid's P is taken"));
+    series += fmt::format("eps = {:.4f} R: {} = {:.4f} / {:.4f} / {:.4f} on {} / {} / {} columns ({}); ", eps, s.symbol,
+                          v[0], v[1], v[2], grids[0], grids[1], grids[2],
+                          g.monotone ? fmt::format("observed order {:.2f}, grid-converged {} = {:.4f}, GCI {:.2f} %",
+                                                   g.order, s.symbol, g.limit, 100 * g.gci)
+                                     : fmt::format("not monotone: the finest grid's {} is taken", s.symbol));
   }
   // eps -> 0: Richardson with the formal orders 1 and 2 and with the observed order bracket the limit.
-  const Convergence e = richardson(limits[0], limits[1], limits[2], 1.5);
-  std::vector<double> ends{richardson_limit(limits[1], limits[2], 1.5, 1.0),
-                           richardson_limit(limits[1], limits[2], 1.5, 2.0)};
+  const Convergence e = richardson(limits[0], limits[1], limits[2], eps_ratio);
+  std::vector<double> ends{richardson_limit(limits[1], limits[2], eps_ratio, 1.0),
+                           richardson_limit(limits[1], limits[2], eps_ratio, 2.0)};
   if (e.monotone) ends.push_back(e.limit);
   const double margin = grid_gci[2] * std::abs(limits[2]);
   const double lo = *std::min_element(ends.begin(), ends.end()) - margin,
                hi = *std::max_element(ends.begin(), ends.end()) + margin;
   ctx.check_true(
-      "pressure, " + name + ": sharp-interface limit (grid-converged at each eps, then eps -> 0) against Young-Laplace",
-      fmt::format("{:.4f} in [{:.4f}, {:.4f}]", p_yl, lo, hi), fmt::format("{:.4f}", e.monotone ? e.limit : limits[2]),
-      p_yl >= lo && p_yl <= hi,
+      s.what + ": sharp-interface limit (grid-converged at each eps, then eps -> 0) against " + s.reference,
+      fmt::format("{:.4f} in [{:.4f}, {:.4f}]", s.exact, lo, hi),
+      fmt::format("{:.4f}", e.monotone ? e.limit : limits[2]), s.exact >= lo && s.exact <= hi,
       "the range of the eps -> 0 extrapolations with the formal orders 1 and 2 and the observed order, widened by "
       "the finest width's grid convergence index (Roache, factor of safety 1.25)");
-  ctx.write_csv("dyn-static-bridge-sharp-limit-" + fmt::format("{:.0f}-{:.0f}", k.ti, k.tj) + ".csv",
-                {{"eps (R)", widths}, {"grid-converged P (-)", limits}, {"grid GCI (-)", grid_gci}});
+  ctx.write_csv(
+      s.csv,
+      {{"eps (R)", widths}, {fmt::format("grid-converged {} (-)", s.symbol), limits}, {"grid GCI (-)", grid_gci}});
   return fmt::format(
-      "The limits taken in order, {} (Young-Laplace P {:.4f}): {}then eps -> 0: {} (observed order {:.2f}), {:.4f} / "
-      "{:.4f} with the orders 1 / 2. ",
-      name, p_yl, series, e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0],
-      ends[1]);
+      "The limits taken in order, {} ({} {} {:.4f}): {}then eps -> 0: {} (observed order {:.2f}), {:.4f} / {:.4f} "
+      "with the orders 1 / 2. ",
+      s.what, s.reference, s.symbol, s.exact, series,
+      e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0], ends[1]);
+}
+
+// The bridge's pressure: widths 1.5 dr of 24 / 36 / 54 columns, each on three grids refined by 1.5
+// (121.5 -> 122 columns).
+std::string bridge_limit(SceneContext& ctx, const Case& k) {
+  return ordered_limit(ctx, {fmt::format("pressure, theta {:.0f}/{:.0f}", k.ti, k.tj),
+                             "P",
+                             "Young-Laplace",
+                             meniscus(k, 0.1).pressure,
+                             {24, 36, 54},
+                             1.5,
+                             [&](int n, double cahn) { return hold(k, n, cahn).pressure; },
+                             fmt::format("dyn-static-bridge-sharp-limit-{:.0f}-{:.0f}.csv", k.ti, k.tj)});
 }
 
 // The pressure of the 30/30 bridge against the interface's resolution: eps = 1, 1.5, 2 dr on the
@@ -166,7 +192,7 @@ std::string profile_resolution(SceneContext& ctx) {
              "Richardson P = {:.4f}, GCI {:.1f} %). ",
              p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
              fmt::format("{:.4f}", fmt::join(p2, " / ")), c.q, c.order, c.limit, 100.0 * c.gci) +
-         ordered_limit(ctx, k) + ordered_limit(ctx, Case{20, 40, 0.0});
+         bridge_limit(ctx, k) + bridge_limit(ctx, Case{20, 40, 0.0});
 }
 
 // The x in [lo, hi] where the increasing function f reaches `target` (bisection to round-off).
@@ -186,6 +212,7 @@ struct CapShape {
   double centre_z(double a, double theta) const {
     return plate ? kCapWall - a * std::cos(theta) : kCapWall - 1.0 + std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
   }
+  double thickness(double a, double theta) const { return centre_z(a, theta) + a - kCapWall; }  // on the axis
   double volume(double a, double theta) const {
     if (plate) return wp::core::pi * a * a * a * (2.0 - 3.0 * std::cos(theta) + std::pow(std::cos(theta), 3)) / 3.0;
     const double d = std::sqrt(1.0 + a * a - 2.0 * a * std::cos(theta));
@@ -296,9 +323,9 @@ CapSeries cap_series(SceneContext& ctx, const CapShape& shape, double a, const s
 
 // The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) on the sphere at
 // 30 / 60 / 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the
-// pressure from), at 30 deg with eps = 1.5 dr of 54 columns fixed as the grid is refined, and on the plate at
-// 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36), all on square cells; the 30 deg cap
-// on the sphere also on the taller cells of the caps' grid before, as a comparison.
+// pressure from) and on the plate at 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36),
+// all on square cells; the 30 deg cap on the sphere also in the sharp-interface limit taken in order, and on
+// the taller cells of the caps' grid before, as a comparison.
 std::string sessile_caps(SceneContext& ctx) {
   const double a_sphere = 0.45, a_plate = 0.5;  // the caps' radii
   const std::vector<int> grids{36, 54, 81};
@@ -308,27 +335,25 @@ std::string sessile_caps(SceneContext& ctx) {
   const CapSeries on_sphere = cap_series(ctx, sphere, a_sphere, grids, {30.0, 60.0, 90.0}, cols);
   const CapSeries on_plate = cap_series(ctx, plate, a_plate, {54, 81}, {30.0, 60.0}, plate_cols);
   const std::vector<CapResult>& at30 = on_sphere.at30;
-  // eps = 1.5 dr of 54 columns held on 54 (the run above) / 81 / 122 columns (eps / dr = eps n / r_out, as the
-  // bridges' ordered limits: 1.5, 2.25, 3.39)
-  const int n0 = grids[1];
-  const double cahn0 = GridParams{}.cahn, eps0 = cahn0 * GridParams{}.r_out / n0;
-  const std::vector<int> fixed_grids{n0, 81, 122};
-  std::vector<double> fixed_cahn;
-  for (int n : fixed_grids) fixed_cahn.push_back(eps0 * n / GridParams{}.r_out);
-  std::vector<CapResult> fixed{at30[1]};
-  for (std::size_t k = 1; k < fixed_grids.size(); ++k)
-    fixed.push_back(hold_cap(sphere, a_sphere, 30.0, fixed_grids[k], fixed_cahn[k], square_rows(fixed_grids[k])));
+  const double cahn0 = GridParams{}.cahn;
+  // P a / 2 of the 30 deg cap on the sphere at the widths 1.5 dr of 36 / 54 / 81 columns, each on three grids
+  // refined by 4 / 3 (eps / dr = 1.5, 2, 2.67: a ratio of 1.5 would ask 182 columns, 4 x the cost of 144); the
+  // tied runs above are the coarsest of each.
+  const auto cap_value = [&](int n, double cahn) {
+    for (std::size_t k = 0; k < grids.size(); ++k)
+      if (grids[k] == n && std::abs(cahn - cahn0) < 1e-12) return 1.0 + at30[k].pressure_error;
+    return 1.0 + hold_cap(sphere, a_sphere, 30.0, n, cahn, square_rows(n)).pressure_error;
+  };
+  const std::string limit =
+      ordered_limit(ctx, {"sessile cap on a sphere, 30 deg, P a / 2", "P a / 2", "the exact cap", 1.0, grids, 4.0 / 3.0,
+                          cap_value, "dyn-static-bridge-sharp-limit-cap-30.csv"});
   // the same 30 deg caps on cells 1.5 x taller than wide (the caps' grid before): eps = 1.5 dr is one cell height
   const std::vector<int> tall_grids{grids[1], grids[2]};
   std::vector<CapResult> tall;
   for (int n : tall_grids) tall.push_back(hold_cap(sphere, a_sphere, 30.0, n, cahn0, 2 * n / 3));
   ctx.write_csv("dyn-static-bridge-caps.csv", cols);
   ctx.write_csv("dyn-static-bridge-plate-caps.csv", plate_cols);
-  std::vector<double> fe, fa, fp, fixed_size, te, ta, se, sa;
-  for (const CapResult& r : fixed) {
-    fe.push_back(100.0 * r.pressure_error), fa.push_back(r.angle_deg), fp.push_back(r.pressure_angle_deg);
-    fixed_size.push_back(std::abs(r.pressure_error));
-  }
+  std::vector<double> te, ta, se, sa;
   for (std::size_t k = 0; k < tall.size(); ++k) {  // the square-cell caps on the same grids (grids[1], grids[2])
     te.push_back(100.0 * tall[k].pressure_error), ta.push_back(tall[k].angle_deg);
     se.push_back(100.0 * at30[k + 1].pressure_error), sa.push_back(at30[k + 1].angle_deg);
@@ -338,19 +363,6 @@ std::string sessile_caps(SceneContext& ctx) {
                                                      {"sphere cap apex angle 30 deg on square cells (deg)", sa},
                                                      {"sphere cap pressure error 30 deg on cells dz = 1.5 dr (%)", te},
                                                      {"sphere cap apex angle 30 deg on cells dz = 1.5 dr (deg)", ta}});
-  // at the fixed eps: do the grid's steps shrink (the error of that width, not the grid's), while the tied
-  // series' error falls with eps?
-  std::vector<double> tied_size;
-  for (const CapResult& r : at30) tied_size.push_back(std::abs(r.pressure_error));
-  const bool grid_converging = decreasing(fixed_size) && std::abs(fe[2] - fe[1]) < 0.5 * std::abs(fe[1] - fe[0]);
-  const std::string levelling =
-      grid_converging && decreasing(tied_size)
-          ? fmt::format(
-                ", toward about {:.1f} %: at that width (eps / a = {:.3f}) the model's own diffuse-interface "
-                "error, not the grid's, holds the cap under its Laplace pressure, and with eps tied to dr "
-                "(above) the error falls as eps does",
-                fe[2], eps0 / a_sphere)
-          : std::string(", not toward a limit on these grids");
   // how steep P is in theta at a fixed volume: the radius's rise for one degree less at 30 deg
   auto per_degree = [](const CapShape& shape, double a) {
     const double th = wp::core::deg_to_rad(30.0), v = shape.volume(a, th);
@@ -358,22 +370,19 @@ std::string sessile_caps(SceneContext& ctx) {
   };
   return fmt::format(
       "Sessile caps (exact P = 2 / a; pressure errors in %; apex angle: the contact angle of the exact cap with the "
-      "model's volume and apex height; pressure angle: with its volume and radius 2 / P) {}; {}. On the sphere at 30 "
-      "deg with eps = {:.4f} R fixed on {} columns (eps / dr = {:.3g}): {:+.2f} % (apex angle "
-      "{:.1f}, pressure angle {:.1f} deg). At a fixed volume a 30 deg cap's radius grows by {:.1f} % on the sphere "
-      "({:.1f} % on the plate) for each degree less, so a 3 % check on its pressure asks the angle to within about a "
-      "degree. Finding: the caps' cells are square on the axis (dz = dr), as the bridges' are near their contact "
-      "lines; on cells 1.5 x taller than wide (nz = 2 nr / 3, the caps' grid before), where eps = 1.5 dr is one "
-      "cell height across the rows, the 30 deg cap on the sphere on {} columns is {:+.2f} % (apex angle {:.1f} "
-      "deg), against {:+.2f} % ({:.1f} deg) on square cells: that part of its error was the interface's resolution "
-      "across the rows. Not resolved: on square cells the 30 deg cap on the sphere is still {:+.2f} % on the finest "
-      "grid, where the plate's is {:+.2f} %. At the fixed eps its error changes by {:+.2f} then {:+.2f} points as the "
-      "grid is refined{}. ",
-      on_sphere.text, on_plate.text, eps0, fmt::join(fixed_grids, " / "), fmt::join(fixed_cahn, ", "),
-      fmt::join(fe, " / "), fmt::join(fa, " / "), fmt::join(fp, " / "), per_degree(sphere, a_sphere),
-      per_degree(plate, a_plate), fmt::join(tall_grids, " / "), fmt::join(te, " / "), fmt::join(ta, " / "),
-      fmt::join(se, " / "), fmt::join(sa, " / "), 100.0 * at30.back().pressure_error,
-      100.0 * on_plate.at30.back().pressure_error, fe[1] - fe[0], fe[2] - fe[1], levelling);
+      "model's volume and apex height; pressure angle: with its volume and radius 2 / P) {}; {}. At a fixed volume "
+      "a 30 deg cap's radius grows by {:.1f} % on the sphere ({:.1f} % on the plate) for each degree less, so a 3 % "
+      "check on its pressure asks the angle to within about a degree. Finding: the caps' cells are square on the "
+      "axis (dz = dr), as the bridges' are near their contact lines; on cells 1.5 x taller than wide (nz = 2 nr / 3, "
+      "the caps' grid before), where eps = 1.5 dr is one cell height across the rows, the 30 deg cap on the sphere "
+      "on {} columns is {:+.2f} % (apex angle {:.1f} deg), against {:+.2f} % ({:.1f} deg) on square cells: that part "
+      "of its error was the interface's resolution across the rows. On square cells the 30 deg cap on the sphere is "
+      "{:+.2f} % on the finest grid at the default width, where the plate's is {:+.2f} %; the cap is {:.1f} eps "
+      "thick on the axis there. {}",
+      on_sphere.text, on_plate.text, per_degree(sphere, a_sphere), per_degree(plate, a_plate),
+      fmt::join(tall_grids, " / "), fmt::join(te, " / "), fmt::join(ta, " / "), fmt::join(se, " / "),
+      fmt::join(sa, " / "), 100.0 * at30.back().pressure_error, 100.0 * on_plate.at30.back().pressure_error,
+      sphere.thickness(a_sphere, wp::core::deg_to_rad(30.0)) / (cahn0 * GridParams{}.r_out / grids.back()), limit);
 }
 
 void run(SceneContext& ctx) {
