@@ -8,6 +8,7 @@
 #include "framework/convergence.hpp"
 #include "framework/scene.hpp"
 #include "rupture/dynamic/capillary_references.hpp"
+#include "rupture/dynamic/discrete_interface_tension.hpp"
 #include "scenes/dynamic_ladder.hpp"
 
 namespace {
@@ -233,6 +234,7 @@ void run(SceneContext& ctx) {
                   "= 0.01), air/water ratios, l_d = 0.002, eps = {} dr (the default), t to 1.0 R/v (2.2 periods); "
                   "the fit is c + exp(-gamma t) (A cos omega t + B sin omega t) over the whole run.",
                   w, 2 * pi / w, g, GridParams{}.cahn));
+  const double sigma_h = lattice_potential(GridParams{}.cahn).mean;  // the discrete planar interface's tension / sigma
   std::string rows;
   for (const OscRun* r : all)
     rows += fmt::format("n = {}, cfl = {}: omega {} , gamma / gamma_Lamb {:.2f}, volume {}, {} steps in {:.1f} s; ", r->n, r->cfl,
@@ -252,8 +254,11 @@ void run(SceneContext& ctx) {
       "0 is {} off Rayleigh's on n = 24, and {} on n = 32 at the default step: {:.2f} and {:.2f} times eps / a. The "
       "error is about first order in eps / a (so is the eps = 2 dr series below; probed outside the report at the "
       "default width and l_d on n = 48 / 64 / 96 it is -6.34 / -5.10 / -3.83 %, -0.71 / -0.76 / -0.86 times eps / a, "
-      "close to 1.3 % + 0.56 eps / a over n = 24..96: a part that does not fall with eps once M eps is held, and "
-      "l_d -> 0 gave no limit, the frozen interface growing unstable on n >= 64), and larger than the half of the "
+      "close to 1.3 % + 0.56 eps / a over n = 24..96: a part that does not fall with eps once M eps is held, of "
+      "which the discrete planar interface's own tension, sigma_h = {:.4f} sigma at eps = {} dr (dyn-interface-"
+      "pinning), gives {:.2f} % through omega ~ sigma^(1/2) and the finite amplitude about 0.5 % (0.9148 at d0 = "
+      "0.05 against 0.9112 at 0.1 on n = 32, an O(d0^2) shift); and l_d -> 0 gave no limit, the frozen interface "
+      "growing unstable on n >= 64), and larger than the half of the "
       "Laplace-pressure error that the tolerance allows: the interface is thick for this "
       "drop (a = {:.1f} eps on n = 32). With eps = dr the frequency was 5.7 % low on n = 32 (the report at commit "
       "85144f9), where the lattice potential (dyn-interface-pinning) made its own error. The sharp volume changes by "
@@ -262,8 +267,8 @@ void run(SceneContext& ctx) {
       "the drop shrank by 1.0 % and omega ~ a^(-3/2) rose by 0.5 % (12.94 on n = 32 in the report at commit "
       "8d81d20): that shrinkage had hidden part of the frequency error.",
       grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].fit.omega / w - 1),
-      (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), 1.0 / eps_a(32), pc(grids[1].drift),
-      pc(grids[1].put_back), grids[1].mobility));
+      (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), sigma_h, GridParams{}.cahn,
+      100 * (1.0 - std::sqrt(sigma_h)), 1.0 / eps_a(32), pc(grids[1].drift), pc(grids[1].put_back), grids[1].mobility));
 
   // at eps = dr (dr = R / n): not loosened when the default width became 1.5 dr
   const double tol32 = 1.0 / (2 * 32 * kRadius) + kAmplitude * kAmplitude, tol24 = 1.0 / (2 * 24 * kRadius) + kAmplitude * kAmplitude;
