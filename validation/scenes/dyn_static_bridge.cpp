@@ -337,8 +337,8 @@ std::string sessile_caps(SceneContext& ctx) {
   const std::vector<CapResult>& at30 = on_sphere.at30;
   const double cahn0 = GridParams{}.cahn;
   // P a / 2 of the 30 deg cap on the sphere at the widths 1.5 dr of 36 / 54 / 81 columns, each on three grids
-  // refined by 4 / 3 (eps / dr = 1.5, 2, 2.67: a ratio of 1.5 would ask 182 columns, 4 x the cost of 144); the
-  // tied runs above are the coarsest of each.
+  // refined by 4 / 3 (eps / dr = 1.5, 2, 2.67: a ratio of 1.5 would ask 182 columns, about 2.4 x the cost of 144, as
+  // a run costs ~ n^3.7 here); the tied runs above are the coarsest of each.
   const auto cap_value = [&](int n, double cahn) {
     for (std::size_t k = 0; k < grids.size(); ++k)
       if (grids[k] == n && std::abs(cahn - cahn0) < 1e-12) return 1.0 + at30[k].pressure_error;
