@@ -111,17 +111,16 @@ struct LimitStudy {
 };
 
 std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
-  const double r_out = GridParams{}.r_out, r = s.grid_ratio;
+  const double r_out = GridParams{}.r_out, c0 = GridParams{}.cahn, r = s.grid_ratio;
   const double eps_ratio = static_cast<double>(s.coarsest[1]) / s.coarsest[0];
   std::vector<double> widths, limits, grid_gci;
   std::string series;
   for (int n0 : s.coarsest) {
-    const double eps = GridParams{}.cahn * r_out / n0;
+    const double eps = c0 * r_out / n0;
     const std::vector<int> grids{n0, static_cast<int>(std::lround(r * n0)), static_cast<int>(std::lround(r * r * n0))};
     std::vector<double> v;
     for (int n : grids) v.push_back(s.value(n, eps * n / r_out));
     const Convergence g = richardson(v[0], v[1], v[2], r);
-    const double c0 = GridParams{}.cahn;
     ctx.check_true(fmt::format("{}, eps = {:.4f} R fixed: monotone convergence under grid refinement (eps / dr = "
                                "{:.4g}, {:.4g}, {:.4g})",
                                s.what, eps, c0, c0 * r, c0 * r * r),
