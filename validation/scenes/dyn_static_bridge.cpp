@@ -96,9 +96,9 @@ double pressure_for_neck(const Case& k, const Meniscus& a, double neck) {
   return a.pressure + (b.pressure - a.pressure) * (neck - a.neck) / (b.neck - a.neck);
 }
 
-// The sharp-interface limit taken in order: at each of three widths, eps = 1.5 dr of the `coarsest`
-// columns (ratio 1.5), the value on n0, r n0 and r^2 n0 columns (r = grid_ratio) at that fixed eps and its
-// grid-converged (Richardson) value, then those values extrapolated to eps -> 0.
+// The sharp-interface limit taken in order: at each of three widths, eps = 1.5 dr of the three `coarsest`
+// column counts (in a constant ratio), the value on n0, r n0 and r^2 n0 columns (r = grid_ratio) at that fixed eps and
+// its grid-converged (Richardson) value, then those values extrapolated to eps -> 0.
 struct LimitStudy {
   std::string what;       // the checks' subject, e.g. "pressure, theta 30/30"
   std::string symbol;     // the value's name in the text, e.g. "P"
