@@ -334,6 +334,32 @@ TEST(DynamicBridge, DropOscillatesAtRayleighsFrequency) {
   EXPECT_NEAR(std::acos(-1.0) / t_lowest, omega, 0.25 * omega);
 }
 
+// The Cahn-Hilliard step's time error: the drop above (eps = 1.5 dr, n = 24) run for one period at
+// cfl 0.25 and 0.125. Its pole height at t = T differs by 1.2e-3 R between the two steps when the
+// concave part of f' is explicit (an O(dt) interfacial drag: 1.67 / 1.44 x Lamb's damping) and by
+// 5e-5 R with that part extrapolated; the bound lies between, at a quarter of the drag's difference.
+TEST(DynamicBridge, CahnHilliardStepLeavesNoFirstOrderDrag) {
+  auto pole_after_a_period = [](double cfl) {
+    FlowCase c = static_drop(24);
+    c.flow.ca = 0.01;
+    c.flow.we = 1.0;
+    c.flow.diffusion_length = 0.002;
+    c.grid.cfl = cfl;
+    c.liquid = sphere_drop(0.35, -0.5, 0.1);
+    const double period =
+        2.0 * pi / drop_oscillation_frequency(2, 0.35, c.flow.we, c.flow.we * c.flow.density_ratio, 1.0);
+    DynamicBridge b(c);
+    while (b.state().time < period) b.step(period);
+    const FlowSnapshot s = b.snapshot();
+    for (int j = 1; j < s.nz; ++j) {  // where phi crosses 0 up the axis column (linear interpolation)
+      const double p0 = s.phi[(j - 1) * s.nr], p1 = s.phi[j * s.nr];
+      if (p0 > 0.0 && p1 <= 0.0) return s.z[(j - 1) * s.nr] + (s.z[j * s.nr] - s.z[(j - 1) * s.nr]) * p0 / (p0 - p1);
+    }
+    return 0.0;
+  };
+  EXPECT_LT(std::abs(pole_after_a_period(0.25) - pole_after_a_period(0.125)), 3e-4);
+}
+
 // Rung 3 (coarse): a thread of radius 0.2 with a sinusoidal neck (k a = 0.7, d0 = 0.02) between two
 // mirror planes, nr = 24, eps = 2 dr, pinches off before twice the linear break-up time.
 TEST(DynamicBridge, LiquidThreadPinchesOff) {

@@ -118,10 +118,8 @@ void resolved_interface(SceneContext& ctx, double t_end) {
       "interface's O(eps / a) error as the grids refine); gamma / gamma_Lamb {:.2f} / "
       "{:.2f} / {:.2f} / {:.2f}; volume {:.2f} / {:.2f} / {:.2f} / {:.2f} %. With eps = 2 dr the frequency {} and "
       "the damping falls toward "
-      "Lamb's rate under refinement; what remains at the default step is mostly the interfacial drag of the "
-      "linearized double well (probed outside the report on n = 64: 1.51 x at cfl 0.25, 1.33 x at 0.125, and 1.15 x "
-      "with the double well fully linearized, s = f'', a scheme that is not robust: with it the CLI's 16 x 11 test "
-      "bridge ruptured within its first 20 steps).",
+      "Lamb's rate under refinement (2.62 / 1.85 / 1.57 / 1.40 in the report at 8a6782f, with the concave part of "
+      "the double well explicit).",
       n[0], n[1], n[2], n[3], rw[0], rw[1], rw[2], rw[3], c.q, c.order, c.limit, coarse.q, coarse.order, coarse.limit,
       std::abs(c.order - 1.0) < std::abs(coarse.order - 1.0) ? "toward" : "away from", rg[0], rg[1], rg[2], rg[3],
       rd[0], rd[1], rd[2], rd[3],
@@ -164,10 +162,10 @@ void mobility_effect(SceneContext& ctx, double t_end, const std::vector<double>&
   ctx.we_got(fmt::format(
       "Mobility (n = 24): at cfl = 0.25 gamma / gamma_Lamb is {:.3f} / {:.3f} / {:.3f} and omega / omega_Rayleigh "
       "{:.4f} / {:.4f} / {:.4f} for l_d = {} / {} / {}; at l_d = {} the damping is {} x Lamb's at cfl {}, {:.3f} x "
-      "extrapolated to dt -> 0 ({:.3f} x at the default l_d). Finding: the excess damping at the default settings is "
-      "two errors of the model's, both measured: the first-order time error of the linearized double well, and the "
-      "Cahn-Hilliard diffusion, which relaxes the P2 shape by moving liquid along the interface and falls with the "
-      "mobility. With both taken out the damping is within {:.0f} % of Lamb's rate.",
+      "extrapolated to dt -> 0 ({:.3f} x at the default l_d). Finding: the excess damping on n = 24 is "
+      "the Cahn-Hilliard diffusion's, which relaxes the P2 shape by moving liquid along the interface and falls with "
+      "the mobility, plus a first-order time error that is small at the default step (above). With both taken out "
+      "the damping is within {:.0f} % of Lamb's rate.",
       small[0].fit.gamma / g, default24.fit.gamma / g, large.fit.gamma / g, small[0].fit.omega / w,
       default24.fit.omega / w, large.fit.omega / w, kSmall, kDiffusion, kLarge, kSmall,
       fmt::format("{:.3f}", fmt::join(gammas, " / ")), fmt::format("{}", fmt::join(cfls, " / ")), gs / g, g0 / g,
@@ -241,16 +239,17 @@ void run(SceneContext& ctx) {
                         pc(r->fit.omega / w - 1), r->fit.gamma / g, pc(r->drift), r->steps, r->wall);
   ctx.we_got(rows);
   ctx.we_got(fmt::format(
-      "At the solver's default time step (cfl = 0.25) the damping is {:.2f} x Lamb's rate on n = 32. The "
-      "Cahn-Hilliard step linearizes the double well only where it is convex (s = max(f'', 0) in s (phi' - phi) / "
-      "eps^2). The constant s = 2 used before acted as an interfacial drag of order s sigma dt / (We rho a eps^2), "
-      "which at fixed cfl grows under refinement (dt ~ h^1.5, eps ~ h): it gave 6.6 x on n = 32 (with eps = dr). The "
-      "damping falls at first order with the time step (observed order {:.2f} from cfl {} / {} / {} on n = 24), and "
-      "its extrapolation to dt -> 0 is {:.2f} x Lamb's rate; most of the rest of the excess is the Cahn-Hilliard "
-      "diffusion's (the mobility study below). (Probed outside the repository on n = 24, cfl = 0.25, with the double "
-      "well fully linearized, s = f'', which leaves no drag: 0.16 x with the force mu_c grad phi and 0.16 x with its "
-      "potential form -phi grad mu_c, and 0.16 / 0.43 / 0.55 x at Oh = 0.01 / 0.03 / 0.1; that scheme's own "
-      "first-order time error is in those numbers, and it was not extrapolated.) The frequency extrapolated to dt -> "
+      "At the solver's default time step (cfl = 0.25) the damping is {:.2f} x Lamb's rate on n = 32 and {:.2f} x on "
+      "n = 24. The Cahn-Hilliard step linearizes the double well implicitly where it is convex and extrapolates the "
+      "concave part's linearization from the step before, an O(dt^2) error. Left explicit, as up to commit 8a6782f, "
+      "the concave part acted as an interfacial drag of order |f''| sigma dt / (We rho a eps^2), which at a fixed "
+      "cfl grows under refinement (dt ~ h^1.5, eps ~ h): 1.57 x Lamb's rate on n = 32, and 1.67 / 1.44 / 1.32 x at "
+      "cfl 0.25 / 0.125 / 0.0625 on n = 24 (that report); with a constant s = 2 and eps = dr, 6.6 x on n = 32. "
+      "What remains of the time error is first order and small: the damping changes by {:+.4f}, then {:+.4f} "
+      "(in units of Lamb's rate) from cfl {} to {} to {} on n = 24, observed order {:.2f}, and its extrapolation to "
+      "dt -> 0 is {:.2f} x Lamb's rate; the rest of the excess on n = 24 is the Cahn-Hilliard diffusion's (the "
+      "mobility study below). (Fully implicit, s = f'', the step is not robust: the CLI's 16 x 11 test bridge "
+      "ruptured within its first 20 steps, probed before.) The frequency extrapolated to dt -> "
       "0 is {} off Rayleigh's on n = 24, and {} on n = 32 at the default step: {:.2f} and {:.2f} times eps / a. The "
       "error is about first order in eps / a (so is the eps = 2 dr series below; probed outside the report at the "
       "default width and l_d on n = 48 / 64 / 96 it is -6.34 / -5.10 / -3.83 %, -0.71 / -0.76 / -0.86 times eps / a, "
@@ -267,9 +266,11 @@ void run(SceneContext& ctx) {
       "on n = 32 at this Ca: the Cahn-Hilliard step dissolves the drop slowly into the gas). Without the constraint "
       "the drop shrank by 1.0 % and omega ~ a^(-3/2) rose by 0.5 % (12.94 on n = 32 in the report at commit "
       "8d81d20): that shrinkage had hidden part of the frequency error.",
-      grids[1].fit.gamma / g, order, s1.cfl, s2.cfl, s3.cfl, g0 / g, pc(w0 / w - 1), pc(grids[1].fit.omega / w - 1),
-      (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), sigma_h, GridParams{}.cahn,
-      100 * (1.0 - std::sqrt(sigma_h)), 1.0 / eps_a(32), pc(grids[1].drift), pc(grids[1].put_back), grids[1].mobility));
+      grids[1].fit.gamma / g, sweep[0].fit.gamma / g, (s2.fit.gamma - s1.fit.gamma) / g,
+      (s3.fit.gamma - s2.fit.gamma) / g, s1.cfl, s2.cfl, s3.cfl, order, g0 / g, pc(w0 / w - 1),
+      pc(grids[1].fit.omega / w - 1), (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), sigma_h,
+      GridParams{}.cahn, 100 * (1.0 - std::sqrt(sigma_h)), 1.0 / eps_a(32), pc(grids[1].drift), pc(grids[1].put_back),
+      grids[1].mobility));
 
   // at eps = dr (dr = R / n): not loosened when the default width became 1.5 dr
   const double tol32 = 1.0 / (2 * 32 * kRadius) + kAmplitude * kAmplitude, tol24 = 1.0 / (2 * 24 * kRadius) + kAmplitude * kAmplitude;

@@ -83,6 +83,7 @@ struct DynamicBridge::Impl {
   double eps, lambda, mobility, time = 0.0, dt_last = 0.0, target_volume = 0.0;
   long steps = 0;
   Field phi, mu, ur, uz, p, rho, visc, work;
+  Field phi_back;              // phi one step back (after its volume constraint): the concave part's extrapolation
   std::vector<double> Ur, Uz;  // volume fluxes through r-faces and z-faces (per radian)
   ReusedLU pressure_lu, ch_lu, visc_lu;
 
@@ -392,8 +393,10 @@ struct DynamicBridge::Impl {
     const Field vol_old = g.volume();
     time += dt;
     place(c.gap + c.flow.speed * time);
+    Field phi_now = phi;
     cahn_hilliard(dt, vol_old, adv, wet);
     if (c.grid.volume == VolumeConstraint::interface_shift) hold_sharp_volume();
+    phi_back = std::move(phi_now);
     update_properties();
     project(dt, vr, vz);
     dt_last = dt;
@@ -403,11 +406,14 @@ struct DynamicBridge::Impl {
 
   // Linearly implicit Cahn-Hilliard step, on the new grid:
   //   V' phi' - dt M sum w_f grad(mu') . S = V phi - dt sum (U - G) phi_f          (conservative ALE)
-  //   mu' = lambda [(f'(phi) + s (phi' - phi)) / eps^2 - lap phi'],  f'(phi) = phi^3 - phi
-  // with s = max(f''(phi), 0): f' linearized where the double well is convex, explicit where it is
-  // concave. A constant s = 2 (Shen & Yang 2010) leaves an O(s dt / eps^2) interfacial drag that at a
-  // fixed cfl grows under refinement (6.6 x Lamb's damping of a drop on n = 32; with max(f'', 0):
-  // 1.3 x). The wetting part of lap phi (`wet`) is explicit; the face weights w_f from the old phi.
+  //   mu' = lambda [(f'(phi) + s (phi' - phi) + (f''(phi) - s) (phi - phi_b) dt / dt_b) / eps^2 - lap phi']
+  // with f'(phi) = phi^3 - phi, s = max(f''(phi), 0) and phi_b the phi of one step back (dt_b before):
+  // f' linearized implicitly where the double well is convex, and where it is concave its linearization
+  // extrapolated from the last step, so that the error of f'(phi') is (f'' - s)(phi' - 2 phi + phi_b),
+  // O(dt^2). Left explicit (f'(phi) alone) the concave part is an O(dt / eps^2) interfacial drag: 1.57 x
+  // Lamb's damping of a drop on n = 32 at cfl 0.25, and S* +1.8 % at Ca = 0.01 on 32 x 21;
+  // fully implicit (s = f'') the step is not robust. The wetting part of lap phi (`wet`) is explicit;
+  // the face weights w_f from the old phi.
   // The phi rows are solved divided by V': left times V' (cells of 1e-4..1e-6 R^3), their residual sat
   // under the tolerance set by the O(1) mu rows, and a small update (near equilibrium) went unapplied.
   void cahn_hilliard(double dt, const Field& vol_old, const Field& adv, const Field& wet) {
@@ -429,12 +435,13 @@ struct DynamicBridge::Impl {
       for (int i = 0; i < nr; ++i) {
         const int row = j * nr + i;
         const auto k = idx(i, j);
-        const double V = g.volume()[k], ph = phi[k], s = std::max(3.0 * ph * ph - 1.0, 0.0);
+        const double V = g.volume()[k], ph = phi[k], f2 = 3.0 * ph * ph - 1.0, s = std::max(f2, 0.0);
+        const double back = phi_back.empty() ? 0.0 : (ph - phi_back[k]) * dt / dt_last;  // first step: explicit
         t.emplace_back(2 * row, 2 * row, 1.0);
         t.emplace_back(2 * row + 1, 2 * row + 1, 1.0);
         t.emplace_back(2 * row + 1, 2 * row, -lambda * s / e2);
         b(2 * row) = (vol_old[k] * ph - dt * adv[k]) / V;
-        b(2 * row + 1) = lambda / e2 * (ph * ph * ph - ph - s * ph) - lambda * wet[k] / V;
+        b(2 * row + 1) = lambda / e2 * (ph * ph * ph - ph - s * ph + (f2 - s) * back) - lambda * wet[k] / V;
       }
     auto volume_of_row = [&](int row) { return g.volume()[idx(row % nr, row / nr)]; };
     for (const auto& e : lap_mu)
