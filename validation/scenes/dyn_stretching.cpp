@@ -185,10 +185,12 @@ std::string describe(const GridSeries& g) {
                      g.secs[0], g.secs[1], g.secs[2], g.steps[0], g.steps[1], g.steps[2]);
 }
 
-// The tied series' limits taken in order at Ca = 0.01 need a third width, eps = 0.0167 R: its grid-converged
-// S* (Richardson of 0.7389 / 0.7297 / 0.7241 on 72 / 108 / 162 columns at eps / dr = 1.5 / 2.25 / 3.375,
-// observed order 1.22) was probed outside the report, since the 162-column run alone takes 6 min.
-constexpr double kProbedLimitAt0167 = 0.7154;
+// The tied series' limits taken in order at Ca = 0.01 need a third width, eps = 0.0167 R: its S* on 72 / 108 /
+// 162 columns at eps / dr = 1.5 / 2.25 / 3.375 (0.7202 / 0.7194 / 0.7184, not monotone, so the finest grid's
+// is taken, as dyn-static-bridge does) was probed outside the report, since the 162-column run alone takes 9 min.
+constexpr double kProbedLimitAt0167 = 0.7184;
+// The tied series' neck at S = 0.65 on a fourth grid, 108 x 72 (probed with this scene's case from the library).
+constexpr double kProbedNeck108 = 0.1352;
 
 // What the mobility holds as eps falls, and whether S* then has a sharp-interface limit: `held` and
 // `fixed_m` are the tied series with M eps and with M held; limit_wide, limit_mid the grid-converged S*
@@ -197,6 +199,8 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
                                 double eps_wide, double eps_mid, double neck_gap) {
   const double eps_fine = eps_mid * (eps_mid / eps_wide);  // the probed width: one more step of the same ratio
   const Convergence widths = richardson(limit_wide, limit_mid, kProbedLimitAt0167, eps_wide / eps_mid);
+  const double ordered = widths.monotone ? widths.limit : kProbedLimitAt0167;
+  const double q_fourth = (held.neck[2] - held.neck[1]) / (kProbedNeck108 - held.neck[2]);  // over 48 / 72 / 108
   const std::string verdict =
       widths.monotone ? fmt::format(
                             "the steps shrink ({:+.4f}, then {:+.4f}; observed order {:.2f}), toward a sharp-interface "
@@ -209,37 +213,42 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "The degenerate weight w confines the Cahn-Hilliard flux to the interface layer, so its sharp-interface limit "
       "is surface diffusion with a coefficient of order M eps (Cahn, Elliott & Novick-Cohen 1996; Lee, Muench & "
       "Sueli 2016). That diffusion moves the contact lines (no slip on the spheres) and gives the neck its last "
-      "thinning: on 48 x 32, S* is 0.861 / 0.732 / 0.676 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility, at "
-      "the reference width), against 0.648 / 0.633 / 0.622 at Ca = 1e-3 (probed with `wetparticles bridge-dynamic "
+      "thinning: on 48 x 32, S* is 0.850 / 0.717 / 0.654 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility, at "
+      "the reference width), against 0.645 / 0.629 / 0.617 at Ca = 1e-3 (probed with `wetparticles bridge-dynamic "
       "--volume 0.1 --contact-angles-deg 30 --ca 0.001 --grid 48 --diffusion-length 0.05`). With M itself held "
       "(MobilityScaling::fixed, the default before), M eps vanishes with eps and S* grows by a larger step at each "
-      "refinement ({:.4f}, above, and 0.8118 on 108 x 72, probed with `wetparticles bridge-dynamic --volume 0.1 "
+      "refinement ({:.4f}, above, and 0.7933 on 108 x 72, probed with `wetparticles bridge-dynamic --volume 0.1 "
       "--contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-scaling fixed`); taken in order, its grid-converged "
       "S* rose by about 0.035 each time eps fell by 1.5 (0.6753 / 0.7102 / 0.7463 at eps = 0.0375 / 0.0250 / "
-      "0.0167 R, the report at 2ec2692), as a growth in log(1 / eps) would. Holding M eps instead (the default, "
-      "with l_d given at eps = {} R), the tied series ({:.4f}, above) {}, and a fourth grid gives 0.7432 on 108 x "
+      "0.0167 R, the report at 2ec2692, with the concave part of the double well explicit), as a growth in "
+      "log(1 / eps) would. Holding M eps instead (the default, "
+      "with l_d given at eps = {} R), the tied series ({:.4f}, above) {}, and a fourth grid gives 0.7207 on 108 x "
       "72 (probed with `--grid 108`). Taken in order (grid-converged at a fixed eps, then eps falling, as for the "
       "static bridge's pressure in dyn-static-bridge): {:.4f} at eps = {:.4f} R and {:.4f} at {:.4f} R (above), and "
-      "{:.4f} at {:.4f} R (probed with `--grid 162 --interface-cells 3.375`): {}. At eps = dr, holding M eps is not "
-      "enough: 0.7569 / 0.7627 / 0.7697 on 48 / 72 / 108 columns (probed with `--interface-cells 1`), as found "
-      "before 3293d29 without the volume constraint (0.860 / 0.885 / 0.912); there the lattice potential's "
-      "pressure error grows with the neck's radius in cells (dyn-interface-pinning). The tied series' own "
-      "Richardson value ({:.4f}) lies above the ordered limit: along it every grid resolves eps with the same 1.5 "
-      "cells, and that resolution error, {:+.4f} and {:+.4f} in S* at eps = {:.4f} and {:.4f} R (the 1.5 dr runs "
-      "against their widths' grid-converged S*), does not vanish with the grid. The neck at S = {} is {:.4f} / {:.4f} "
+      "{:.4f} at {:.4f} R (the finest of 72 / 108 / 162 columns, not monotone: 0.7202 / 0.7194 / 0.7184; probed "
+      "with `--grid 162 --interface-cells 3.375`): {}. At eps = dr the tied series converges as well: 0.7230 / "
+      "0.7211 / 0.7197 on 48 / 72 / 108 columns (probed with `--interface-cells 1`); it rose (0.7569 / 0.7627 / "
+      "0.7697, the report at 8a6782f) while the concave part of the double well was explicit, whose drag grows "
+      "as dt / eps^2 and so is largest at eps = dr. The tied series' own "
+      "Richardson value ({:.4f}) lies {:.4f} {} the ordered {} ({:.4f}); the 1.5 dr runs differ from their widths' "
+      "grid-converged S* by {:+.4f} and {:+.4f} at eps = {:.4f} and {:.4f} R, the resolution error of eps = 1.5 "
+      "cells, which is the same on every grid of the tied series. The neck at S = {} is {:.4f} / {:.4f} "
       "/ {:.4f} on the tied grids with M eps held, against {:.4f} / {:.4f} / {:.4f} with M fixed: with M eps held it "
-      "changes by {:.1e}, then {:.1e}{}; a fourth grid, 108 x 72, gives 0.14084 (probed with this scene's case "
-      "run from the library at dd3a8f9, the neck read the same way): +4e-5 from 72 columns, so the neck settles "
-      "at about 0.1408 with a difference that changes sign.",
+      "changes by {:.1e}, then {:.1e}{}; a fourth grid, 108 x 72, gives {:.4f} (probed with this scene's case "
+      "run from the library, the neck read the same way): {:+.1e} from 72 columns, a ratio of differences {:.2f} "
+      "over 48 / 72 / 108 columns{}.",
       fmt::join(fixed_m.s, " / "), kMobilityReferenceWidth, fmt::join(held.s, " / "),
       held.conv.monotone
           ? fmt::format("converges: ratio of differences {:.2f}, observed order {:.2f}", held.conv.q, held.conv.order)
           : std::string("does not converge on these grids"),
       limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_fine, verdict, held.conv.limit,
-      held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide, eps_mid, neck_gap, held.neck[0], held.neck[1],
-      held.neck[2], fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0],
-      held.neck[2] - held.neck[1],
-      held.neck_conv.monotone ? "" : ", not a monotone convergence, so the check that asks for one fails");
+      std::abs(held.conv.limit - ordered), held.conv.limit > ordered ? "above" : "below",
+      widths.monotone ? "limit" : "finest width's S*", ordered, held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide,
+      eps_mid, neck_gap, held.neck[0], held.neck[1], held.neck[2], fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2],
+      held.neck[1] - held.neck[0], held.neck[2] - held.neck[1],
+      held.neck_conv.monotone ? "" : ", not a monotone convergence, so the check that asks for one fails",
+      kProbedNeck108, kProbedNeck108 - held.neck[2], q_fourth,
+      q_fourth > 1.0 ? ": the neck converges from 48 columns on" : ": not monotone there either");
 }
 
 void grid_study(SceneContext& ctx) {
@@ -362,10 +371,10 @@ void grid_study(SceneContext& ctx) {
           : std::string("It has no limit on these grids either.")));
   ctx.we_got(fmt::format(
       "Finding: at Ca = 1e-3 the tied series converges on these grids (the values above), and a fourth grid gives "
-      "0.6336 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
+      "0.6283 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
       "--grid 108`; the finest grid above: {:.4f}). Taken in order, the limits show S* rising as eps falls at this "
       "speed: grid-converged {:.4f} at "
-      "eps = {:.4f} R (above) and about 0.631 at 0.0250 R (0.6328 / 0.6322 / 0.6312 on 48 / 72 / 108 columns, "
+      "eps = {:.4f} R (above) and about 0.630 at 0.0250 R (0.6292 / 0.6303 / 0.6302 on 48 / 72 / 108 columns, "
       "within 0.2 % but not monotone; probed with `--ca 0.001 --grid 108 --interface-cells 3.375`, where the "
       "mobility's scaling leaves M as it was). Two widths cannot show whether that rise stops; a third (162 columns "
       "at this Ca) costs about an hour. At Ca = 1e-3 the bridge breaks within 1-5 % past the quasi-static fold, "
