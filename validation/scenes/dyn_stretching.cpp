@@ -231,8 +231,9 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "0.7697, the report at 8a6782f) while the concave part of the double well was explicit, whose drag grows "
       "as dt / eps^2 and so is largest at eps = dr. The tied series' own "
       "Richardson value ({:.4f}) lies {:.4f} {} the ordered {} ({:.4f}); the 1.5 dr runs differ from their widths' "
-      "grid-converged S* by {:+.4f} and {:+.4f} at eps = {:.4f} and {:.4f} R, the resolution error of eps = 1.5 "
-      "cells, which is the same on every grid of the tied series. The neck at S = {} is {:.4f} / {:.4f} "
+      "grid-converged S* by {:+.4f} and {:+.4f} at eps = {:.4f} and {:.4f} R: the resolution error of eps = 1.5 "
+      "cells, which the tied series carries on every grid, here {:.1f} x smaller at the narrower width. The neck at S "
+      "= {} is {:.4f} / {:.4f} "
       "/ {:.4f} on the tied grids with M eps held, against {:.4f} / {:.4f} / {:.4f} with M fixed: with M eps held it "
       "changes by {:.1e}, then {:.1e}{}; a fourth grid, 108 x 72, gives {:.4f} (probed with this scene's case "
       "run from the library, the neck read the same way): {:+.1e} from 72 columns, a ratio of differences {:.2f} "
@@ -244,8 +245,8 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_fine, verdict, held.conv.limit,
       std::abs(held.conv.limit - ordered), held.conv.limit > ordered ? "above" : "below",
       widths.monotone ? "limit" : "finest width's S*", ordered, held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide,
-      eps_mid, neck_gap, held.neck[0], held.neck[1], held.neck[2], fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2],
-      held.neck[1] - held.neck[0], held.neck[2] - held.neck[1],
+      eps_mid, (held.s[0] - limit_wide) / (held.s[1] - limit_mid), neck_gap, held.neck[0], held.neck[1], held.neck[2],
+      fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0], held.neck[2] - held.neck[1],
       held.neck_conv.monotone ? "" : ", not a monotone convergence, so the check that asks for one fails",
       kProbedNeck108, kProbedNeck108 - held.neck[2], q_fourth,
       q_fourth > 1.0 ? ": the neck converges from 48 columns on" : ": not monotone there either");
