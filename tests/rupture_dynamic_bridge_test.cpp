@@ -335,7 +335,7 @@ TEST(DynamicBridge, DropOscillatesAtRayleighsFrequency) {
 }
 
 // The Cahn-Hilliard step's time error: the drop above (eps = 1.5 dr, n = 24) run for one period at
-// cfl 0.25 and 0.125. Its pole height at t = T differs by 1.2e-3 R between the two steps when the
+// cfl 0.25 and 0.125. Its pole height after one period differs by 1.2e-3 R between the two steps when the
 // concave part of f' is explicit (an O(dt) interfacial drag: 1.67 / 1.44 x Lamb's damping) and by
 // 5e-5 R with that part extrapolated; the bound lies between, at a quarter of the drag's difference.
 TEST(DynamicBridge, CahnHilliardStepLeavesNoFirstOrderDrag) {
