@@ -42,6 +42,7 @@ struct DynamicArgs {
   std::string mobility_weight = "w";
   std::string mobility_scaling = "sharp-limit";
   std::string viscous = "explicit";
+  std::string phase_advection = "van-leer";
   std::string volume_constraint = "shift";
   double initial_separation = 0.0;
   bool initial_separation_given = false;
@@ -86,6 +87,13 @@ dyn::ViscousScheme parse_viscous(const std::string& text) {
   if (text == "explicit") return dyn::ViscousScheme::explicit_euler;
   if (text == "implicit") return dyn::ViscousScheme::implicit_euler;
   throw core::InputError("viscous: '" + text + "' is not explicit or implicit");
+}
+
+// van-leer | central: the face value of phi in its advective flux (see dyn::PhaseAdvection).
+dyn::PhaseAdvection parse_phase_advection(const std::string& text) {
+  if (text == "van-leer") return dyn::PhaseAdvection::van_leer;
+  if (text == "central") return dyn::PhaseAdvection::central;
+  throw core::InputError("phase_advection: '" + text + "' is not van-leer or central");
 }
 
 // none | shift: whether the sharp volume is held (see dyn::VolumeConstraint).
@@ -149,6 +157,7 @@ void run(const DynamicArgs& a) {
   grid.mobility_weight = parse_mobility_weight(a.mobility_weight);
   grid.mobility_scaling = parse_mobility_scaling(a.mobility_scaling);
   grid.viscous = parse_viscous(a.viscous);
+  grid.phase_advection = parse_phase_advection(a.phase_advection);
   grid.volume = parse_volume_constraint(a.volume_constraint);
   core::require_range("progress_every", a.progress_every, 1.0, 1e9);
 
@@ -196,6 +205,7 @@ void run(const DynamicArgs& a) {
   out["mobility_scaling"] = a.mobility_scaling;
   out["mobility"] = dyn::mobility(flow, grid, eps);
   out["viscous"] = a.viscous;
+  out["phase_advection"] = a.phase_advection;
   out["volume_constraint"] = a.volume_constraint;
   out["initial_separation"] = s0;
   out["quasi_static_rupture_distance"] = qs.rupture_distance;
@@ -254,6 +264,10 @@ void add_bridge_dynamic(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--viscous", a->viscous,
                   "explicit or implicit viscous term (implicit drops the viscous step limit: for We << Ca)")
+      ->capture_default_str();
+  sub->add_option(
+         "--phase-advection", a->phase_advection,
+         "van-leer or central: the face value of phi in its advective flux (limited upwind, or the cells' mean)")
       ->capture_default_str();
   sub->add_option("--volume-constraint", a->volume_constraint,
                   "none or shift: hold the sharp (phi > 0) volume by a uniform normal shift of the interface every step")

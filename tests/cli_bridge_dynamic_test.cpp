@@ -54,6 +54,7 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   expect_bad("--ca 0.1 --mobility-weight cubic", "mobility_weight: 'cubic' is not constant, w or w2");
   expect_bad("--ca 0.1 --mobility-scaling linear", "mobility_scaling: 'linear' is not sharp-limit or fixed");
   expect_bad("--ca 0.1 --viscous crank-nicolson", "viscous: 'crank-nicolson' is not explicit or implicit");
+  expect_bad("--ca 0.1 --phase-advection weno", "phase_advection: 'weno' is not van-leer or central");
   expect_bad("--ca 0.1 --volume-constraint lagrange", "volume_constraint: 'lagrange' is not none or shift");
   expect_bad_prefix("--ca 0.1 --grid 16 --slip-length 2", "slip_length = 2 is outside the allowed range [0, 1]");
   // The solver's own parameters are validated by its constructors (same exit status).
@@ -66,12 +67,12 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   EXPECT_NE(r.out.find("--ca is required"), std::string::npos) << r.out;
 }
 
-// The interface, mobility, volume-constraint and viscous options reach the solver: echoed in the
-// JSON, and the first three move S*. The implicit viscous term at the water Weber number (capillary-limited steps, as the
-// explicit one) gives nearly the same S* (measured: 1e-4 apart on 32 x 21 cells).
+// The interface, mobility, volume-constraint, phase-advection and viscous options reach the solver:
+// echoed in the JSON, and all but the last move S*. The implicit viscous term at the water Weber number
+// (capillary-limited steps, as the explicit one) gives nearly the same S* (measured: 1e-4 apart on 32 x 21 cells).
 TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
-  auto run = [](const std::string& extra) {
-    const auto r = wp::test::run_cli("bridge-dynamic --ca 0.1 --grid 24 --progress-every 1000 --json " + extra);
+  auto run = [](const std::string& extra, const std::string& ca = "--ca 0.1") {
+    const auto r = wp::test::run_cli("bridge-dynamic " + ca + " --grid 24 --progress-every 1000 --json " + extra);
     EXPECT_EQ(r.status, 0) << r.out;
     return nlohmann::json::parse(r.out.substr(r.out.find("{\n")));
   };
@@ -96,6 +97,11 @@ TEST(BridgeDynamicCli, InterfaceAndMobilityOptionsReachTheSolver) {
   EXPECT_EQ(unheld["volume_constraint"].get<std::string>(), "none");
   EXPECT_LT(unheld["integral_drift"].get<double>(), 1e-8);  // Cahn-Hilliard alone: the integral of phi is kept
   EXPECT_NE(unheld["rupture_distance"].get<double>(), base["rupture_distance"].get<double>());
+  // the central face value at Ca 0.01, We 1 (at Ca 0.1, We 724 it blows up: see PhaseAdvection)
+  const auto limited = run("", "--ca 0.01 --we 1"), central = run("--phase-advection central", "--ca 0.01 --we 1");
+  EXPECT_EQ(limited["phase_advection"].get<std::string>(), "van-leer");
+  EXPECT_EQ(central["phase_advection"].get<std::string>(), "central");
+  EXPECT_NE(central["rupture_distance"].get<double>(), limited["rupture_distance"].get<double>());
   const auto implicit = run("--viscous implicit");
   EXPECT_EQ(implicit["viscous"].get<std::string>(), "implicit");
   EXPECT_NEAR(implicit["rupture_distance"].get<double>(), base["rupture_distance"].get<double>(),

@@ -44,11 +44,13 @@ double omega_rayleigh() { return drop_oscillation_frequency(2, kRadius, kWe, kWe
 double gamma_lamb() { return lamb_damping_rate(2, kRadius, kCa / kWe); }  // nu = Ca / We in R^2 / (R / v)
 
 // Runs to t_end, sampling d = (pole height - equator radius) / (3 a / 2) (the P2 amplitude) 400 times.
-OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams{}.cahn, double l_d = kDiffusion) {
+OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams{}.cahn, double l_d = kDiffusion,
+                       PhaseAdvection advection = PhaseAdvection::van_leer) {
   FlowCase c = mirror_box(kBox, kBox, n, n, sphere_drop(kRadius, -kBox / 2, kAmplitude));
   c.flow = flow(l_d);
   c.grid.cfl = cfl;
   c.grid.cahn = cahn;
+  c.grid.phase_advection = advection;
   const auto t0 = std::chrono::steady_clock::now();
   DynamicBridge b(c);
   OscRun r;
@@ -172,6 +174,69 @@ void mobility_effect(SceneContext& ctx, double t_end, const std::vector<double>&
       100 * std::abs(gs / g - 1.0)));
 }
 
+// Yue, Zhou & Feng (2010): the phase field nears its sharp-interface limit where eps <= 4 l_d. At the
+// scene's l_d the drop is far outside (eps / l_d = 23 on n = 32), and there the damping is set by the
+// error of phi's advection; tied as l_d = eps / 4 it is not. Both l_d with both face values of phi
+// (PhaseAdvection) on n = 32 / 48, and 64 with --full, at the default step and width.
+void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& default32) {
+  const double g = gamma_lamb();
+  std::vector<double> n{32, 48};
+  if (ctx.full()) n.push_back(64);
+  std::vector<double> vl, ce, vl_tied, ce_tied;  // gamma / gamma_Lamb
+  for (double k : n) {
+    const int nn = static_cast<int>(k);
+    const double tied = GridParams{}.cahn * kBox / nn / 4.0;  // l_d = eps / 4, eps = cahn dr
+    auto rate = [&](double l_d, PhaseAdvection a) {
+      return run_oscillation(nn, 0.25, t_end, GridParams{}.cahn, l_d, a).fit.gamma / g;
+    };
+    vl.push_back(nn == 32 ? default32.fit.gamma / g : rate(kDiffusion, PhaseAdvection::van_leer));
+    ce.push_back(rate(kDiffusion, PhaseAdvection::central));
+    vl_tied.push_back(rate(tied, PhaseAdvection::van_leer));
+    ce_tied.push_back(rate(tied, PhaseAdvection::central));
+  }
+  ctx.write_csv("sharp-interface.csv", {{"n (cells per R)", n},
+                                        {"van Leer, l_d = 0.002 (-)", vl},
+                                        {"central, l_d = 0.002 (-)", ce},
+                                        {"van Leer, l_d = eps / 4 (-)", vl_tied},
+                                        {"central, l_d = eps / 4 (-)", ce_tied}});
+  auto line = [](const char* label, const char* col) {
+    return Series{label, "sharp-interface.csv", "n (cells per R)", col, "points"};
+  };
+  ctx.figure({"sharp-interface.png",
+              "Oscillating drop: gamma / gamma_Lamb by phi's face value and l_d",
+              "n (cells per R)",
+              "gamma / gamma_Lamb",
+              false,
+              false,
+              {line("van Leer, l_d = 0.002", "van Leer, l_d = 0.002 (-)"),
+               line("central, l_d = 0.002", "central, l_d = 0.002 (-)"),
+               line("van Leer, l_d = eps / 4", "van Leer, l_d = eps / 4 (-)"),
+               line("central, l_d = eps / 4", "central, l_d = eps / 4 (-)")}});
+  const std::size_t f = n.size() - 1;
+  ctx.check_close(fmt::format("damping with l_d = eps / 4, n = {}, cfl = 0.25", n[f]), 1.0, vl_tied[f],
+                  {0.0, damping_tolerance()}, "gamma / gamma_Lamb: " + damping_reason());
+  ctx.check_true(fmt::format("with l_d = eps / 4 phi's face value moves the damping less than at l_d = {}, n = {}",
+                             kDiffusion, n[f]),
+                 "smaller |van Leer - central|",
+                 fmt::format("{:.3f} / {:.3f}", std::abs(vl_tied[f] - ce_tied[f]), std::abs(vl[f] - ce[f])),
+                 std::abs(vl_tied[f] - ce_tied[f]) < std::abs(vl[f] - ce[f]),
+                 "in the sharp-interface regime the interface's motion is the flow's, not the advection error's");
+  auto list = [](const std::vector<double>& v) { return fmt::format("{:.3f}", fmt::join(v, " / ")); };
+  ctx.we_got(fmt::format(
+      "Sharp-interface regime (gamma / gamma_Lamb on n = {}, cfl 0.25, eps = {} dr): at l_d = {} (eps / l_d = {:.0f} "
+      "on n = {}) {} with van Leer's limited face value of phi and {} with the central one; at l_d = eps / 4 {} and "
+      "{}. Finding: where eps > 4 l_d, outside the regime in which the phase field nears its sharp-interface "
+      "limit (Yue, Zhou & Feng 2010), the damping is set by the error of phi's advection, not by the viscosity: "
+      "van Leer's upwinding takes it below Lamb's rate as the grid refines, the central face value above it, and a "
+      "smaller mobility widens the gap (on n = 48 at l_d = 0.0005: 0.44 with van Leer and 1.41 central, probed at "
+      "commit a77fd44 plus the option). This is why the default-width series above falls through Lamb's rate. With "
+      "l_d tied to eps / 4 the gap is smaller from n = 48 on (probed on n = 64 at a77fd44: 1.009 and 1.081, "
+      "against 0.692 and 1.176 at l_d = 0.002), and the damping falls toward Lamb's rate from above as the "
+      "Cahn-Hilliard diffusion's own share falls with l_d.",
+      fmt::format("{}", fmt::join(n, " / ")), GridParams{}.cahn, kDiffusion,
+      GridParams{}.cahn * kBox / (n[f] * kDiffusion), n[f], list(vl), list(ce), list(vl_tied), list(ce_tied)));
+}
+
 void run(SceneContext& ctx) {
   const double w = omega_rayleigh(), g = gamma_lamb(), t_end = 1.0;
   const std::vector<double> cfls = ctx.full() ? std::vector<double>{0.25, 0.125, 0.0625, 0.03125}
@@ -248,7 +313,7 @@ void run(SceneContext& ctx) {
       "At the default width the damping keeps falling under refinement, below Lamb's rate: 0.77 / 0.69 x on n = "
       "48 / 64 (probed; 0.768 at cfl 0.25 and 0.125 on n = 48, so not a time error), so the n = 32 check passes "
       "where the series crosses Lamb's rate, not where it has converged; with eps = 2 dr it is 1.03 x on n = 81 "
-      "(below). Why it falls below is not known yet. What remains of the time error is first order and small: the "
+      "(below). Why: the sharp-interface regime below. What remains of the time error is first order and small: the "
       "damping changes by {:+.4f}, then {:+.4f} "
       "(in units of Lamb's rate) from cfl {} to {} to {} on n = 24, observed order {:.2f}, and its extrapolation to "
       "dt -> 0 is {:.2f} x Lamb's rate; the rest of the excess on n = 24 is the Cahn-Hilliard diffusion's (the "
@@ -293,6 +358,7 @@ void run(SceneContext& ctx) {
   ctx.check_close("sharp volume kept, n = 32, t = 1", 0.0, grids[1].drift, {0.005, 0.0},
                   "issue 6: volume drift under 0.5 % (held by the volume constraint, which put back " + pc(grids[1].put_back) + ")");
   mobility_effect(ctx, t_end, cfls, sweep[0], g0);
+  sharp_interface_regime(ctx, t_end, grids[1]);
   resolved_interface(ctx, t_end);
 }
 

@@ -321,9 +321,10 @@ struct DynamicBridge::Impl {
     }
   }
 
-  // Face value by upwinding with van Leer's limiter along the grid line (uu, u, d: far upwind,
-  // upwind, downwind cell values).
-  static double limited(double uu, double u, double d) {
+  // Face value along the grid line (uu, u, d: far upwind, upwind, downwind cell values): upwind with
+  // van Leer's limiter, or central (PhaseAdvection).
+  static double face_value(double uu, double u, double d, bool central) {
+    if (central) return 0.5 * (u + d);
     const double du = d - u, dl = u - uu;
     if (du * dl <= 0.0) return u;
     const double r = dl / du;
@@ -333,7 +334,7 @@ struct DynamicBridge::Impl {
   // Advective fluxes (U - G) f_face of a cell field through every face, accumulated as
   // out[cell] += sum over faces of outward flux times (f_face - f_cell * subtract). Gas entering
   // at the outlet carries `inflow` (else the ghost value).
-  void advect(const Field& f, Field& out, bool subtract, std::optional<double> inflow) const {
+  void advect(const Field& f, Field& out, bool subtract, std::optional<double> inflow, bool central = false) const {
     const int nr = g.nr(), nz = g.nz();
     std::fill(out.begin(), out.end(), 0.0);
     auto add = [&](std::size_t P, std::size_t N, bool hasN, double F, double fface) {
@@ -345,17 +346,17 @@ struct DynamicBridge::Impl {
         const double F = Ur[static_cast<std::size_t>(j * (nr + 1) + i)];
         if (F == 0.0) continue;
         // the outlet face: upwind from the last cell, or the inflow value (or its ghost)
-        const double ff = i == nr ? (F > 0.0 ? f[idx(nr - 1, j)] : inflow.value_or(f[idx(nr, j)]))
-                          : F > 0.0 ? limited(f[idx(i - 2, j)], f[idx(i - 1, j)], f[idx(i, j)])
-                                    : limited(f[idx(i + 1, j)], f[idx(i, j)], f[idx(i - 1, j)]);
+        const double ff = i == nr   ? (F > 0.0 ? f[idx(nr - 1, j)] : inflow.value_or(f[idx(nr, j)]))
+                          : F > 0.0 ? face_value(f[idx(i - 2, j)], f[idx(i - 1, j)], f[idx(i, j)], central)
+                                    : face_value(f[idx(i + 1, j)], f[idx(i, j)], f[idx(i - 1, j)], central);
         add(idx(i - 1, j), idx(i, j), i < nr, F, ff);
       }
     for (int j = 1; j < nz; ++j)
       for (int i = 0; i < nr; ++i) {
         const double F = Uz[static_cast<std::size_t>(j * nr + i)] - g.grid_flux(i, j);
         if (F == 0.0) continue;
-        const double ff = F > 0.0 ? limited(f[idx(i, j - 2)], f[idx(i, j - 1)], f[idx(i, j)])
-                                  : limited(f[idx(i, j + 1)], f[idx(i, j)], f[idx(i, j - 1)]);
+        const double ff = F > 0.0 ? face_value(f[idx(i, j - 2)], f[idx(i, j - 1)], f[idx(i, j)], central)
+                                  : face_value(f[idx(i, j + 1)], f[idx(i, j)], f[idx(i, j - 1)], central);
         add(idx(i, j - 1), idx(i, j), true, F, ff);
       }
   }
@@ -382,7 +383,7 @@ struct DynamicBridge::Impl {
     // explicit parts on the old grid: advection of phi, the wetting part of lap phi, momentum
     fill_phi_ghosts();
     Field adv(phi.size()), wet(phi.size()), plain(phi.size());
-    advect(phi, adv, false, -1.0);
+    advect(phi, adv, false, -1.0, c.grid.phase_advection == PhaseAdvection::central);
     face_laplacian(phi, wet, true, true);
     Field copy = phi;
     fill_ghosts(copy, Kind::scalar);

@@ -77,6 +77,15 @@ inline constexpr double kMobilityReferenceWidth = 0.025;
 // explicit capillary coupling (~150 v at We = 1.4e-5, Ca = 0.01), so it is not used.
 enum class ViscousScheme { explicit_euler, implicit_euler };
 
+// The face value of phi in its advective flux. van_leer: upwind with van Leer's limiter, bounded.
+// central: the mean of the two cells, no numerical diffusion but dispersive, and with the explicit
+// advection stable only while the Cahn-Hilliard diffusion damps the cell-scale wiggles (it blew up at
+// Ca 0.1, We 724 on 24 x 16 cells). Where eps > 4 l_d, outside the sharp-interface regime of Yue, Zhou &
+// Feng (2010), the choice moves a drop's damping by up to 0.5 x Lamb's rate (dyn-oscillating-drop); at
+// the default l_d it moved S* at Ca 0.01 by under 0.001 on 32 x 21 to 72 x 48 cells (probed). Velocity
+// is always advected with van Leer's limiter.
+enum class PhaseAdvection { van_leer, central };
+
 // The sharp (phi > 0) volume. The Cahn-Hilliard step conserves the integral of phi but lets the
 // phi > 0 region shrink into the bulk shift of the phases and a halo of dissolved liquid in the gas
 // (Yue, Zhou & Feng 2007): 10-24 % of the bridge up to rupture on 32 x 21 cells with eps = 1.5 dr
@@ -101,6 +110,7 @@ struct GridParams {
   MobilityWeight mobility_weight = MobilityWeight::degenerate;
   MobilityScaling mobility_scaling = MobilityScaling::sharp_limit;
   ViscousScheme viscous = ViscousScheme::explicit_euler;
+  PhaseAdvection phase_advection = PhaseAdvection::van_leer;
   VolumeConstraint volume = VolumeConstraint::interface_shift;
 };
 
