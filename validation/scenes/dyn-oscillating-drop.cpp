@@ -195,10 +195,10 @@ void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& defau
     ce_tied.push_back(rate(tied, PhaseAdvection::central));
   }
   ctx.write_csv("sharp-interface.csv", {{"n (cells per R)", n},
-                                        {"van Leer, l_d = 0.002 (-)", vl},
-                                        {"central, l_d = 0.002 (-)", ce},
-                                        {"van Leer, l_d = eps / 4 (-)", vl_tied},
-                                        {"central, l_d = eps / 4 (-)", ce_tied}});
+                                        {"van Leer at l_d 0.002 (-)", vl},
+                                        {"central at l_d 0.002 (-)", ce},
+                                        {"van Leer at l_d eps / 4 (-)", vl_tied},
+                                        {"central at l_d eps / 4 (-)", ce_tied}});
   auto line = [](const char* label, const char* col) {
     return Series{label, "sharp-interface.csv", "n (cells per R)", col, "points"};
   };
@@ -208,10 +208,10 @@ void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& defau
               "gamma / gamma_Lamb",
               false,
               false,
-              {line("van Leer, l_d = 0.002", "van Leer, l_d = 0.002 (-)"),
-               line("central, l_d = 0.002", "central, l_d = 0.002 (-)"),
-               line("van Leer, l_d = eps / 4", "van Leer, l_d = eps / 4 (-)"),
-               line("central, l_d = eps / 4", "central, l_d = eps / 4 (-)")}});
+              {line("van Leer, l_d = 0.002", "van Leer at l_d 0.002 (-)"),
+               line("central, l_d = 0.002", "central at l_d 0.002 (-)"),
+               line("van Leer, l_d = eps / 4", "van Leer at l_d eps / 4 (-)"),
+               line("central, l_d = eps / 4", "central at l_d eps / 4 (-)")}});
   const std::size_t f = n.size() - 1;
   ctx.check_close(fmt::format("damping with l_d = eps / 4, n = {}, cfl = 0.25", n[f]), 1.0, vl_tied[f],
                   {0.0, damping_tolerance()}, "gamma / gamma_Lamb: " + damping_reason());
