@@ -79,7 +79,8 @@ OscRun run_oscillation(int n, double cfl, double t_end, double cahn = GridParams
 // First-order extrapolation to dt -> 0 from a rate at a step and at half that step.
 double to_zero_step(double at_step, double at_half_step) { return 2.0 * at_half_step - at_step; }
 
-double eps_a(int n) { return GridParams{}.cahn * kBox / (n * kRadius); }  // eps / a at the default width
+double eps_default(int n) { return GridParams{}.cahn * kBox / n; }  // eps / R at the default width, dr = kBox / n
+double eps_a(int n) { return eps_default(n) / kRadius; }
 
 std::string name(const OscRun& r) { return fmt::format("n{}-cfl{}", r.n, r.cfl); }
 
@@ -174,22 +175,24 @@ void mobility_effect(SceneContext& ctx, double t_end, const std::vector<double>&
       100 * std::abs(gs / g - 1.0)));
 }
 
-// Yue, Zhou & Feng (2010): the phase field nears its sharp-interface limit where eps <= 4 l_d. At the
+// Yue, Zhou & Feng (2010): the phase field nears its sharp-interface limit where eps <= 4 l_d (their bound
+// is for a constant mobility; here it is a guide, with the degenerate weight at its peak, 1). At the
 // scene's l_d the drop is far outside (eps / l_d = 23 on n = 32), and there the damping is set by the
 // error of phi's advection; tied as l_d = eps / 4 it is not. Both l_d with both face values of phi
-// (PhaseAdvection) on n = 32 / 48, and 64 with --full, at the default step and width.
-void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& default32) {
+// (PhaseAdvection) on n = 32 / 48, and 64 with --full, at the default step and width; `reused` is the
+// scene's default run (van Leer, l_d = 0.002) on one of those grids.
+void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& reused) {
   const double g = gamma_lamb();
   std::vector<double> n{32, 48};
   if (ctx.full()) n.push_back(64);
   std::vector<double> vl, ce, vl_tied, ce_tied;  // gamma / gamma_Lamb
   for (double k : n) {
     const int nn = static_cast<int>(k);
-    const double tied = GridParams{}.cahn * kBox / nn / 4.0;  // l_d = eps / 4, eps = cahn dr
+    const double tied = eps_default(nn) / 4.0;  // l_d = eps / 4
     auto rate = [&](double l_d, PhaseAdvection a) {
       return run_oscillation(nn, 0.25, t_end, GridParams{}.cahn, l_d, a).fit.gamma / g;
     };
-    vl.push_back(nn == 32 ? default32.fit.gamma / g : rate(kDiffusion, PhaseAdvection::van_leer));
+    vl.push_back(nn == reused.n ? reused.fit.gamma / g : rate(kDiffusion, PhaseAdvection::van_leer));
     ce.push_back(rate(kDiffusion, PhaseAdvection::central));
     vl_tied.push_back(rate(tied, PhaseAdvection::van_leer));
     ce_tied.push_back(rate(tied, PhaseAdvection::central));
@@ -234,7 +237,7 @@ void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& defau
       "against 0.692 and 1.176 at l_d = 0.002), and the damping falls toward Lamb's rate from above as the "
       "Cahn-Hilliard diffusion's own share falls with l_d.",
       fmt::format("{}", fmt::join(n, " / ")), GridParams{}.cahn, kDiffusion,
-      GridParams{}.cahn * kBox / (n[f] * kDiffusion), n[f], list(vl), list(ce), list(vl_tied), list(ce_tied)));
+      eps_default(static_cast<int>(n[f])) / kDiffusion, n[f], list(vl), list(ce), list(vl_tied), list(ce_tied)));
 }
 
 void run(SceneContext& ctx) {
