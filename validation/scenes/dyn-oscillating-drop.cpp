@@ -1,7 +1,8 @@
 // Ladder rung 2 of the dynamic bridge (issue 6): the n = 2 shape oscillation of a drop, its frequency
-// against Rayleigh's (with the outer gas, Lamb 1932 s. 275) and its damping against Lamb's viscous
-// rate, on two grids and for shrinking time steps; the frequency error at the default width against the
-// solver's own continuum model linearized about the drop (linear_drop_modes.hpp).
+// against Rayleigh's (with the outer gas, Lamb 1932 s. 275) on two grids and for shrinking time steps,
+// and its damping against Lamb's viscous rate in the sharp-interface regime (l_d = eps / 4, three grids);
+// the frequency error at the default width against the solver's own continuum model linearized about
+// the drop (linear_drop_modes.hpp).
 #include <cmath>
 #include <string>
 #include <vector>
@@ -205,8 +206,6 @@ void resolved_interface(SceneContext& ctx, double t_end) {
   ctx.check_close(
       "frequency with eps = 2 dr: Richardson limit of n = 36 / 54 / 81", 1.0, c.limit, {0.0, kAmplitude * kAmplitude},
       "omega / omega_Rayleigh: the O(d0^2) finite-amplitude shift once the O(eps / a) error is extrapolated out");
-  ctx.check_close("damping with eps = 2 dr, n = 81, cfl = 0.25", 1.0, rg[3], {0.0, damping_tolerance()},
-                  "gamma / gamma_Lamb: " + damping_reason());
   ctx.we_got(fmt::format(
       "With eps = 2 dr on n = {} / {} / {} / {}: omega / omega_Rayleigh {:.4f} / {:.4f} / {:.4f} / {:.4f}; from the "
       "finest three the ratio of differences is {:.2f}, the observed order {:.2f} and the Richardson limit {:.4f} "
@@ -252,9 +251,6 @@ void mobility_effect(SceneContext& ctx, double t_end, const std::vector<double>&
       "smaller |gamma / gamma_Lamb - 1|", fmt::format("{:.3f} / {:.3f}", g0 / g, gs / g),
       std::abs(gs / g - 1.0) < std::abs(g0 / g - 1.0),
       "the Cahn-Hilliard diffusion relaxes the shape too: a damping of the model's own that falls with the mobility");
-  ctx.check_close(fmt::format("damping, n = 24, l_d = {}, extrapolated to dt -> 0", kSmall), g, gs,
-                  {0.0, damping_tolerance()},
-                  "Lamb's rate is the leading term for weak viscosity; " + damping_reason());
   ctx.we_got(fmt::format(
       "Mobility (n = 24): at cfl = 0.25 gamma / gamma_Lamb is {:.3f} / {:.3f} / {:.3f} and omega / omega_Rayleigh "
       "{:.4f} / {:.4f} / {:.4f} for l_d = {} / {} / {}; at l_d = {} the damping is {} x Lamb's at cfl {}, {:.3f} x "
@@ -273,12 +269,11 @@ void mobility_effect(SceneContext& ctx, double t_end, const std::vector<double>&
 // is for a constant mobility; here it is a guide, with the degenerate weight at its peak, 1). At the
 // scene's l_d the drop is far outside (eps / l_d = 23 on n = 32), and there the damping is set by the
 // error of phi's advection; tied as l_d = eps / 4 it is not. Both l_d with both face values of phi
-// (PhaseAdvection) on n = 32 / 48, and 64 with --full, at the default step and width; `reused` is the
+// (PhaseAdvection) on n = 32 / 48 / 64 at the default step and width; `reused` is the
 // scene's default run (van Leer, l_d = 0.002) on one of those grids.
 void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& reused) {
   const double g = gamma_lamb();
-  std::vector<double> n{32, 48};
-  if (ctx.full()) n.push_back(64);
+  const std::vector<double> n{32, 48, 64};
   std::vector<double> vl, ce, vl_tied, ce_tied;  // gamma / gamma_Lamb
   for (double k : n) {
     const int nn = static_cast<int>(k);
@@ -310,6 +305,13 @@ void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& reuse
                line("van Leer, l_d = eps / 4", "van Leer at l_d eps / 4 (-)"),
                line("central, l_d = eps / 4", "central at l_d eps / 4 (-)")}});
   const std::size_t f = n.size() - 1;
+  auto off = [](double x) { return std::abs(x - 1.0); };
+  ctx.check_true(
+      fmt::format("damping with l_d = eps / 4 nears Lamb's rate under refinement, n = {}", fmt::join(n, " / ")),
+      "falling |gamma / gamma_Lamb - 1|", joined(vl_tied, 3),
+      off(vl_tied[1]) < off(vl_tied[0]) && off(vl_tied[2]) < off(vl_tied[1]),
+      "in the sharp-interface regime the model's own damping (the Cahn-Hilliard diffusion's, the advection "
+      "error's) falls with eps and l_d, leaving the viscosity's");
   ctx.check_close(fmt::format("damping with l_d = eps / 4, n = {}, cfl = 0.25", n[f]), 1.0, vl_tied[f],
                   {0.0, damping_tolerance()}, "gamma / gamma_Lamb: " + damping_reason());
   ctx.check_true(fmt::format("with l_d = eps / 4 phi's face value moves the damping less than at l_d = {}, n = {}",
@@ -327,9 +329,9 @@ void sharp_interface_regime(SceneContext& ctx, double t_end, const OscRun& reuse
       "van Leer's upwinding takes it below Lamb's rate as the grid refines, the central face value above it, and a "
       "smaller mobility widens the gap (on n = 48 at l_d = 0.0005: 0.44 with van Leer and 1.41 central, probed at "
       "commit a77fd44 plus the option). This is why the default-width series above falls through Lamb's rate. With "
-      "l_d tied to eps / 4 the gap is smaller from n = 48 on (probed on n = 64 at a77fd44: 1.009 and 1.081, "
-      "against 0.692 and 1.176 at l_d = 0.002), and the damping falls toward Lamb's rate from above as the "
-      "Cahn-Hilliard diffusion's own share falls with l_d.",
+      "l_d tied to eps / 4 the gap is smaller from n = 48 on, and the damping falls toward Lamb's rate from above "
+      "as the Cahn-Hilliard diffusion's own share falls with l_d: the limit in which Lamb's rate is the reference, "
+      "and the scene's only check of it.",
       fmt::format("{}", fmt::join(n, " / ")), GridParams{}.cahn, kDiffusion,
       eps_default(static_cast<int>(n[f])) / kDiffusion, n[f], list(vl), list(ce), list(vl_tied), list(ce_tied)));
 }
@@ -408,9 +410,12 @@ void run(SceneContext& ctx) {
       "cfl grows under refinement (dt ~ h^1.5, eps ~ h): 1.57 x Lamb's rate on n = 32, and 1.67 / 1.44 / 1.32 x at "
       "cfl 0.25 / 0.125 / 0.0625 on n = 24 (that report); with a constant s = 2 and eps = dr, 6.6 x on n = 32. "
       "At the default width the damping keeps falling under refinement, below Lamb's rate: 0.77 / 0.69 x on n = "
-      "48 / 64 (probed; 0.768 at cfl 0.25 and 0.125 on n = 48, so not a time error), so the n = 32 check passes "
-      "where the series crosses Lamb's rate, not where it has converged; with eps = 2 dr it is 1.03 x on n = 81 "
-      "(below). Why: the sharp-interface regime below. What remains of the time error is first order and small: the "
+      "48 / 64 (probed; 0.768 at cfl 0.25 and 0.125 on n = 48, so not a time error): on n = 32 the series crosses "
+      "Lamb's rate, it has not converged there. Why: the sharp-interface regime below, where eps > 4 l_d (eps / l_d "
+      "= {:.0f} / {:.0f} on n = 24 / 32) the damping is not the viscosity's alone. So Lamb's rate is checked only "
+      "in that regime (l_d = eps / 4, below); these rates, as the smaller l_d's and the eps = 2 dr series' below, "
+      "are reported, not checked against it. Until commit 1c9adbe they were checked, the n = 24 one failing at 1.21 x "
+      "(tolerance 1.155) and the others passing. What remains of the time error is first order and small: the "
       "damping changes by {:+.4f}, then {:+.4f} "
       "(in units of Lamb's rate) from cfl {} to {} to {} on n = 24, observed order {:.2f}, and its extrapolation to "
       "dt -> 0 is {:.2f} x Lamb's rate; the rest of the excess on n = 24 is the Cahn-Hilliard diffusion's (the "
@@ -433,17 +438,13 @@ void run(SceneContext& ctx) {
       "on n = 32 at this Ca: the Cahn-Hilliard step dissolves the drop slowly into the gas). Without the constraint "
       "the drop shrank by 1.0 % and omega ~ a^(-3/2) rose by 0.5 % (12.94 on n = 32 in the report at commit "
       "8d81d20): that shrinkage had hidden part of the frequency error.",
-      grids[1].fit.gamma / g, sweep[0].fit.gamma / g, (s2.fit.gamma - s1.fit.gamma) / g,
-      (s3.fit.gamma - s2.fit.gamma) / g, s1.cfl, s2.cfl, s3.cfl, order, g0 / g, pc(w0 / w - 1),
-      pc(grids[1].fit.omega / w - 1), (w0 / w - 1) / eps_a(24), (grids[1].fit.omega / w - 1) / eps_a(32), sigma_h,
-      GridParams{}.cahn, 100 * (1.0 - std::sqrt(sigma_h)), 1.0 / eps_a(32), pc(grids[1].drift), pc(grids[1].put_back),
-      grids[1].mobility));
+      grids[1].fit.gamma / g, sweep[0].fit.gamma / g, eps_default(24) / kDiffusion, eps_default(32) / kDiffusion,
+      (s2.fit.gamma - s1.fit.gamma) / g, (s3.fit.gamma - s2.fit.gamma) / g, s1.cfl, s2.cfl, s3.cfl, order, g0 / g,
+      pc(w0 / w - 1), pc(grids[1].fit.omega / w - 1), (w0 / w - 1) / eps_a(24),
+      (grids[1].fit.omega / w - 1) / eps_a(32), sigma_h, GridParams{}.cahn, 100 * (1.0 - std::sqrt(sigma_h)),
+      1.0 / eps_a(32), pc(grids[1].drift), pc(grids[1].put_back), grids[1].mobility));
 
   continuum_model(ctx, w0 / w, grids[1].fit.omega / w);
-  const double tol_g = damping_tolerance();
-  const std::string why_g = "Lamb's rate is the leading term for weak viscosity; " + damping_reason();
-  ctx.check_close("damping, n = 32, cfl = 0.25 (default)", g, grids[1].fit.gamma, {0.0, tol_g}, why_g);
-  ctx.check_close("damping, n = 24, extrapolated to dt -> 0", g, g0, {0.0, tol_g}, why_g);
   ctx.check_close("observed order of the time-step error in the damping", 1.0, order, {0.3, 0.0},
                   "the projection / Cahn-Hilliard splitting is first order in dt");
   ctx.check_close("sharp volume kept, n = 32, t = 1", 0.0, grids[1].drift, {0.005, 0.0},
