@@ -776,7 +776,7 @@ struct DynamicBridge::Impl {
         const double u2 = ur[k] * ur[k] + uz[k] * uz[k];
         s.max_speed = std::max(s.max_speed, std::sqrt(u2));
         s.kinetic_energy += 0.5 * rho[k] * u2 * V;
-        if (phi[k] > 0.9) s.liquid_pressure += V * p[k], bulk += V;
+        if (phi[k] > 0.9) s.liquid_pressure += V * (p[k] + mu[k] * (1.0 - phi[k])), bulk += V;  // p at phi = 1
       }
     }
     if (bulk > 0.0) s.liquid_pressure /= bulk;
