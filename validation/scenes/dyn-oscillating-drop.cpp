@@ -176,7 +176,7 @@ void continuum_model(SceneContext& ctx, double w24, double w32) {
       "fixed eps / a, probed), the finite amplitude (0.6, above) and the discrete tension (0.4, above) make about "
       "1.7 of it. Before, the tolerance of these two checks was half the O(eps / a) error of the Laplace pressure "
       "against Rayleigh's frequency (5.5 % on n = 32): that assumed the capillary pressure carried the error, "
-      "but the static drop's Laplace error on n = 32 is about 2.8 % (dyn-static-drop), 1.4 % in omega; they "
+      "but the static drop's Laplace error on n = 32 is about 2.4 % (dyn-static-drop), 1.2 % in omega; they "
       "failed at -8.9 / -12.0 %. Rayleigh's frequency is now the check of the eps = 2 dr Richardson limit "
       "(below). The model's damping is not the runs' ({:.2f} x Lamb's rate with the tanh layer on n = 32): without the "
       "Cahn-Hilliard diffusion every shell of the layer's tails oscillates at its own "

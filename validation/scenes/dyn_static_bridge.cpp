@@ -30,7 +30,8 @@ struct Held {
 };
 
 // Hold the bridge still for t = 0.15 (R / v with Ca = 0.01: about 15 capillary-viscous times
-// mu R / sigma) and average the liquid pressure and the midplane force over the second half.
+// mu R / sigma) and average the liquid pressure and the midplane force over the second half (P drifts
+// on by 0.15-0.25 % to t = 3: fixed_width_sweep's text).
 Held hold(const Case& k, int nr, double cahn = GridParams{}.cahn) {
   FlowParams f;
   f.ca = 1e-2;
@@ -186,11 +187,14 @@ std::string fixed_width_sweep(SceneContext& ctx) {
   return fmt::format(
       "At eps = {:.4f} R fixed, theta 30/30 also on {} / {} / {} columns (eps / dr = {:.2f} / {:.2f} / {:.2f}): P = "
       "{:.5f} / {:.5f} / {:.5f}, ratio of differences {:.3f} ({}). With the 36 / 54 / 81 columns of the ordered "
-      "limit above (eps / dr = 1.5 / 2.25 / 3.375), P rises from 1.5 dr to about 2.25 dr and falls beyond: at this "
-      "width the grid error changes sign near 2.25 dr, as the 30 deg cap's error on the sloped wall does (the cap "
-      "finding below), and the falling side has not settled by 3.54 dr. "
+      "limit above (eps / dr = 1.5 / 2.25 / 3.375), P rises from 1.5 dr to 2.25-2.67 dr and falls beyond: at this "
+      "width the grid error changes sign there, and the falling side has not settled by 3.54 dr. "
       "So within the allowed widths (eps <= 4 dr) no three grids put this width in the asymptotic range, and its "
-      "grid-converged P lies below the finest grid's value that the ordered limit takes. ",
+      "grid-converged P lies below the finest grid's value that the ordered limit takes. Not the hold's time: held "
+      "to t = 3 instead of 0.15, P on 36 / 54 / 81 columns at this width falls by a further 0.15 / 0.19 / 0.25 %, "
+      "more on the finer grids (the spurious currents decay slowly, Ca |u| 4e-4 to 2e-4), and the series is still "
+      "not monotone (0.9859 / 0.9950 / 0.9923, probed with the mean of p over phi > 0.9 used up to ef6450a); that "
+      "drift is the size of the smaller differences in the widest widths' series. ",
       eps, grids[0], grids[1], grids[2], cahn[0], cahn[1], cahn[2], p[0], p[1], p[2], c.q,
       c.monotone ? "monotone" : "not monotone");
 }
@@ -514,11 +518,21 @@ void run(SceneContext& ctx) {
   const auto [own_lo, own_hi] = std::minmax_element(own_neck.begin(), own_neck.end());
   const auto [amp_lo, amp_hi] = std::minmax_element(amplification.begin(), amplification.end());
   got += fmt::format(
+      "Finding (a correction at 2bbd857): the liquid's pressure was the mean of p over phi > 0.9, which takes in "
+      "the layer's tail, where at rest the potential form's force mu_c grad phi makes p = p_bulk - mu_c (1 - phi). It "
+      "read about 1 % low: for 30/30 at eps = 0.0333 R on 36 / 54 / 81 columns at t = 0.15 the mean of p over phi > "
+      "0.9 was 0.9873 / 0.9939 / 0.9855, over phi > 0.99 0.9976 / 1.0032 / 0.9956, and the mean of p + mu_c (1 - "
+      "phi) over phi > 0.9 is 0.9992 / 1.0044 / 0.9964 (probed). The liquid's pressure is now that last mean, p "
+      "extrapolated to phi = 1 (a bias of O(eps / size) taken out of every pressure in rungs 1, 1b and 4). With the "
+      "former mean the 30 deg cap on the sphere was -3.7 % on the finest grid, outside its 3 % check, the 30/30 "
+      "ordered limit 0.8023, outside its range, and the caps' 0.0333 R series not monotone; the 30/30 bridge's 0.05 R "
+      "series was monotone (ratio 1.23) and is not now. The numbers marked probed in the cap finding above were "
+      "taken with the former mean. "
       "Finding: the neck is right on every grid, and at the default eps = {} dr the pressure's error falls as the "
       "grid is refined (the errors above). Against the exact meniscus that has the model's own neck, the pressure is "
       "{} to {} off. At the neck P = 1 / r_neck + kappa_meridian is the difference of two curvatures, each {:.1f} to "
       "{:.1f} times P in size (summed), so a relative error in the capillary pressure of the two is amplified that "
-      "much; the drop and the thread at this width are 1-4 % low (dyn-static-drop, dyn-interface-pinning). With eps "
+      "much; the drop and the thread at this width are 0-3 % low (dyn-static-drop, dyn-interface-pinning). With eps "
       "= dr the pressure was 2-12 % low and erratic, from the lattice potential (dyn-interface-pinning). Finding (a "
       "correction at 3293d29): the wetting ghosts on the spheres were set from the wall row's difference along the "
       "row, while the wall face's gradient in the fluxes takes the mean of the wall row's and the ghost row's. On a "

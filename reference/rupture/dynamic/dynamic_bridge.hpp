@@ -154,7 +154,7 @@ struct FlowState {
   double kinetic_energy = 0.0;   // sum of rho |u|^2 / 2 dV (dimensionless, / (rho_l v^2 R^3))
   // The bulk liquid's pressure, / (sigma / R): the mean over phi > 0.9 of p + mu_c (1 - phi). At rest the
   // potential form's force gives p = p_bulk - mu_c (1 - phi) in the layer, so the mean of p alone over
-  // phi > 0.9 (up to commit 0db81fd) read about 1 % low at eps = 0.033 R on a bridge.
+  // phi > 0.9 (up to commit ef6450a) read about 1 % low at eps = 0.033 R on a bridge.
   double liquid_pressure = 0.0;
   long step = 0;
 };
