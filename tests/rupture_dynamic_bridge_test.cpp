@@ -54,7 +54,8 @@ FlowCase sphere_bridge(int nr, double speed, double ca) {
 // Rung 1 (coarse): the mean liquid pressure of a drop of radius a = 0.35 is the Laplace jump 2/a,
 // and the spurious currents fall under refinement. The mode-2 oscillation left by the initial
 // profile averages out of the volume mean; 4 % is a third of eps / a = 0.12 on 24 cells, the size
-// of the diffuse-interface error measured (-2.2 %, -2.6 %, -2.5 % on 24, 32, 48 cells).
+// of the diffuse-interface error (measured -0.2 %, -1.0 %, -1.1 % on 24, 32, 48 cells after 200,
+// 300, 450 steps; -2.2 %, -2.6 %, -2.5 % with the plain mean of p that liquid_pressure was).
 TEST(DynamicBridge, StaticDropHasTheLaplacePressure) {
   auto run = [](int n, int steps) {
     DynamicBridge b(static_drop(n));
@@ -115,9 +116,10 @@ TEST(DynamicBridge, LaplacianOnTheShearedSphereGridConverges) {
 }
 
 // Rung 4 (coarse): a bridge started from the exact equilibrium at S = 0.4, walls held still, keeps
-// the Young-Laplace pressure, neck and force after t = 0.15 on 36 cells (measured +1.5 %, the
-// force -0.6 %). Not 24 cells: there eps = 0.05 R and the diffuse interface's own error, the
-// grid-converged pressure at that width, is +3.4 % (dyn-static-bridge's limits in order).
+// the Young-Laplace pressure, neck and force after t = 0.15 on 36 cells (measured +2.8 %, the
+// force -0.6 %). The width's own error is larger, +3.5 % (the finest grid at eps = 0.0333 R in
+// dyn-static-bridge's limits in order), and this grid's negative error offsets part of it. Not 24
+// cells: there eps = 0.05 R and that error is +6.9 %.
 TEST(DynamicBridge, StaticBridgeKeepsTheYoungLaplaceEquilibrium) {
   BridgeParams bp = symmetric_bridge(0.1, pi / 6);
   const YoungLaplaceBridge yl(bp);
