@@ -152,9 +152,9 @@ struct FlowState {
   double neck_z = 0.0;           // axis position of the row with the smallest radius
   double max_speed = 0.0;        // max |u| / v
   double kinetic_energy = 0.0;   // sum of rho |u|^2 / 2 dV (dimensionless, / (rho_l v^2 R^3))
-  // The bulk liquid's pressure, / (sigma / R): the mean over phi > 0.9 of p + mu_c (1 - phi). At rest the
-  // potential form's force gives p = p_bulk - mu_c (1 - phi) in the layer, so the mean of p alone over
-  // phi > 0.9 (up to commit ef6450a) read about 1 % low at eps = 0.033 R on a bridge.
+  // The bulk liquid's pressure, / (sigma / R): the mean over phi > 0.9 of p + mu_c (1 - phi). At rest, with
+  // mu_c uniform, the potential form's force gives p = p_bulk - mu_c (1 - phi) in the layer, so the mean of
+  // p alone over phi > 0.9 (up to commit ef6450a) read about 1 % low at eps = 0.033 R on a bridge.
   double liquid_pressure = 0.0;
   long step = 0;
 };
