@@ -68,7 +68,8 @@ TEST(LinearDropModes, ViscousSharpLimitDampsAtLambsRate) {
   EXPECT_NEAR(w, 1.0, 2 * 0.077);
 }
 
-// At the scene's widest interface (eps / a = 0.134) the frequency is converged on 800 intervals.
+// At the scene's widest interface (eps / a = 0.134) the frequency is converged on 800 intervals. 1e-3: under a
+// tenth of the narrowest margin (0.016) by which the scene's runs lie inside the model's two base states.
 TEST(LinearDropModes, ConvergedOnItsDefaultGrid) {
   for (DropBase base : {DropBase::tanh_layer, DropBase::equilibrium}) {
     LinearDropCase c = drop(0.134, 0.01);

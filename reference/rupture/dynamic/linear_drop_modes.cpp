@@ -45,6 +45,9 @@ struct RadialGrid {
   }
   double face_out(int j) const { return j < n ? (j + 0.5) * h : n * h; }
   double face_in(int j) const { return j > 0 ? (j - 0.5) * h : 0.0; }
+  // the faces' r^2 / h: the coefficients of (r^2 q')' dr (0 beyond r = 0 and the wall)
+  double conductance_in(int j) const { return j > 0 ? std::pow(face_in(j), 2) / h : 0.0; }
+  double conductance_out(int j) const { return j < n ? std::pow(face_out(j), 2) / h : 0.0; }
 };
 
 // The spherical Laplacian times the control volume, (r^2 q')' dr, with no flux at r = 0 and the wall.
@@ -80,8 +83,7 @@ Vec equilibrium(const RadialGrid& g, Vec phi, double a, double lambda, double ep
     Triplets t;
     for (int j = 0; j <= g.n; ++j) {
       f[j] = mu[j] - mu0;
-      const double in = j > 0 ? std::pow(g.face_in(j), 2) / g.h : 0.0,
-                   out = j < g.n ? std::pow(g.face_out(j), 2) / g.h : 0.0;
+      const double in = g.conductance_in(j), out = g.conductance_out(j);
       t.emplace_back(j, j, lambda * ((3 * phi[j] * phi[j] - 1) / (eps * eps) + (in + out) / g.vol[j]));
       if (j > 0) t.emplace_back(j, j - 1, -lambda * in / g.vol[j]);
       if (j < g.n) t.emplace_back(j, j + 1, -lambda * out / g.vol[j]);
@@ -116,8 +118,9 @@ Operators assemble(const LinearDropCase& c, const RadialGrid& g, const Vec& phi,
   auto liquid = [&](double r, double p) {
     return c.sharp_properties ? (r < a ? 1.0 : 0.0) : 0.5 * (1.0 + std::clamp(p, -1.0, 1.0));
   };
-  auto rho = [&](double r, double p) { return c.flow.density_ratio + (1 - c.flow.density_ratio) * liquid(r, p); };
-  auto visc = [&](double r, double p) { return c.flow.viscosity_ratio + (1 - c.flow.viscosity_ratio) * liquid(r, p); };
+  auto mix = [&](double gas, double r, double p) { return gas + (1 - gas) * liquid(r, p); };  // gas / liquid ratio
+  auto rho = [&](double r, double p) { return mix(c.flow.density_ratio, r, p); };
+  auto visc = [&](double r, double p) { return mix(c.flow.viscosity_ratio, r, p); };
   const int m = g.n - 1;  // unknown k is node k + 1
   Vec dphi = Vec::Zero(g.n + 1);  // phi_0' at the interior nodes
   for (int j = 1; j < g.n; ++j) dphi[j] = (phi[j + 1] - phi[j - 1]) / (2 * g.h);
@@ -156,7 +159,7 @@ Operators assemble(const LinearDropCase& c, const RadialGrid& g, const Vec& phi,
       }
     // stiffness: G (r^2 L) G with G = phi_0' / r^2 at the nodes
     auto gq = [&](int i) { return dphi[i] / (g.r[i] * g.r[i]); };
-    const double in = std::pow(g.face_in(j), 2) / h, out = std::pow(g.face_out(j), 2) / h;
+    const double in = g.conductance_in(j), out = g.conductance_out(j);
     const double diag = in + out + g.vol[j] * (nn / (r * r) + (3 * phi[j] * phi[j] - 1) / (eps * eps));
     const double dmu = (mu[j + 1] - mu[j - 1]) / (2 * h);
     add(tk, k, k, lambda * diag * gq(j) * gq(j) - dphi[j] * dmu * g.vol[j] / std::pow(r, 4));
