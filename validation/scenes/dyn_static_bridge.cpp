@@ -186,8 +186,9 @@ std::string fixed_width_sweep(SceneContext& ctx) {
   ctx.write_csv("dyn-static-bridge-fixed-width.csv", {{"eps / dr (-)", cahn}, {"P (-)", p}});
   return fmt::format(
       "At eps = {:.4f} R fixed, theta 30/30 also on {} / {} / {} columns (eps / dr = {:.2f} / {:.2f} / {:.2f}): P = "
-      "{:.5f} / {:.5f} / {:.5f}, ratio of differences {:.3f} ({}). Finding (probed at 274e352): the fixed widths' "
-      "series at 30 deg are not monotone because of an error in the wetting condition, found and corrected on the "
+      "{:.5f} / {:.5f} / {:.5f}, ratio of differences {:.3f} ({}). Finding (probed at 274e352, and with the face's phi "
+      "below at 8851f2d): the fixed widths' series at 30 deg are not monotone because of an error in the wetting "
+      "condition (shown for 30/30 at eps = 0.0500 R), found and corrected on the "
       "branch wetting-face (8851f2d), not yet on main: the condition takes (1 - phi^2) at the wall row's cell "
       "centre, half a cell off the wall, not on the wall face, a first-order error in dz / eps that grows with "
       "cos(theta). At eps = 0.0500 R on 36 columns the held 30/30 bridge's P is 1.0529 / 1.0353 / 1.0223 / 1.0160 "
