@@ -74,6 +74,7 @@ void validate(const FlowCase& c) {
 
 double clip(double phi) { return std::clamp(phi, -1.0, 1.0); }
 constexpr double kSharpClip = 0.999999;  // |phi| cap before atanh in the sharp fraction
+constexpr int kWettingSweeps = 30;       // at most, per wall and ghost fill (fill_wall_ghosts)
 
 }  // namespace
 
@@ -187,28 +188,42 @@ struct DynamicBridge::Impl {
     }
   }
 
-  // Phase field: the wetting condition n . grad phi = -cos(theta) (1 - phi^2) / (sqrt(2) eps)
-  // (n into the fluid, phi of the wall cell) sets the wall ghosts; symmetry planes are theta = 90 deg.
+  // Phase field: the wetting condition n . grad phi = -cos(theta) (1 - phi_f^2) / (sqrt(2) eps) (n into the
+  // fluid) sets the wall ghosts; symmetry planes are theta = 90 deg. phi_f is the wall face's phi, the mean of the
+  // wall row's and the ghost's. (The wall row's phi alone, half a cell off the wall, as up to 3bd73f5, was a
+  // first-order error in dz / eps that grows with cos(theta): a held 30/30 bridge at eps = 0.05 R on 36 columns
+  // had P = 1.053 / 1.035 / 1.022 / 1.016 on 16 / 24 / 36 / 48 rows, and its fixed-width grid series diverged.)
   // n . grad phi is the wall face's gradient as the fluxes take it (grad_zface: its along-row difference is
   // the mean of the wall row's and the ghost row's), so on a sloped wall (n_r != 0) each ghost depends on its
-  // neighbours': a tridiagonal system along the row. (Taking the wall row's difference alone, as before,
-  // applied a different angle than asked: a 30 deg cap on a sphere 9 % under its Laplace pressure, 6.7 %
-  // with the system, 81 columns; on a plate the two are the same.)
+  // neighbours': a tridiagonal system along the row. (Taking the wall row's difference alone, as before
+  // 3293d29, applied a different angle than asked; on a plate the two are the same.)
   void fill_phi_ghosts() {
     const int nr = g.nr(), nz = g.nz();
     for (int j = 0; j < nz; ++j) {
       phi[idx(-1, j)] = phi[idx(0, j)];
       phi[idx(nr, j)] = phi[idx(nr - 1, j)];
     }
+    for (int side = 0; side < 2; ++side) fill_wall_ghosts(side);
+    for (int j : {-1, nz}) {
+      phi[idx(-1, j)] = phi[idx(0, j)];
+      phi[idx(nr, j)] = phi[idx(nr - 1, j)];
+    }
+  }
+
+  // One wall's ghost row. phi_f depends on the ghosts, so the row is solved in fixed-point sweeps from its last
+  // values; a sweep shrinks the change by about cos(theta) |phi_f| dz / (2 sqrt(2) eps), under 0.3 for
+  // eps = 1.5 dr on square cells (the sweeps' count is capped; the change is then below 1e-12 in practice).
+  void fill_wall_ghosts(int side) {
+    const int nr = g.nr(), nz = g.nz();
+    const Wall& w = side == 0 ? c.lower : c.upper;
+    const int jf = side == 0 ? 0 : nz - 1, jg = side == 0 ? -1 : nz, jface = side == 0 ? 0 : nz;
+    const double cos_t = w.kind == WallKind::symmetry ? 0.0 : std::cos(w.contact_angle);
+    const double sgn = side == 0 ? 1.0 : -1.0;  // the fluid lies along +j (lower wall) or -j (upper)
     std::vector<double> lo(static_cast<std::size_t>(nr)), up(lo.size()), rhs(lo.size());
-    for (int side = 0; side < 2; ++side) {
-      const Wall& w = side == 0 ? c.lower : c.upper;
-      const int jf = side == 0 ? 0 : nz - 1, jg = side == 0 ? -1 : nz, jface = side == 0 ? 0 : nz;
-      const double cos_t = w.kind == WallKind::symmetry ? 0.0 : std::cos(w.contact_angle);
-      const double sgn = side == 0 ? 1.0 : -1.0;  // the fluid lies along +j (lower wall) or -j (upper)
+    for (int sweep = 0; sweep < kWettingSweeps; ++sweep) {
       for (int i = 0; i < nr; ++i) {
-        const double pw = phi[idx(i, jf)];
-        const double want = sgn * -cos_t * (1.0 - pw * pw) / (std::sqrt(2.0) * eps);  // the +j derivative
+        const double pw = phi[idx(i, jf)], pf = std::clamp(0.5 * (pw + phi[idx(i, jg)]), -1.0, 1.0);
+        const double want = sgn * -cos_t * (1.0 - pf * pf) / (std::sqrt(2.0) * eps);  // the +j derivative
         const Vec2 S = g.sz(i, jface);
         const double len = std::hypot(S.r, S.z), nr_ = S.r / len, nz_ = S.z / len;
         auto row_mean = [&](const Field& f, int di) { return 0.5 * (f[idx(i + di, jf)] + f[idx(i + di, jg)]); };
@@ -224,11 +239,12 @@ struct DynamicBridge::Impl {
         lo[static_cast<std::size_t>(i)] = -k, up[static_cast<std::size_t>(i)] = k;
       }
       solve_ghost_row(lo, up, rhs);
-      for (int i = 0; i < nr; ++i) phi[idx(i, jg)] = rhs[static_cast<std::size_t>(i)];
-    }
-    for (int j : {-1, nz}) {
-      phi[idx(-1, j)] = phi[idx(0, j)];
-      phi[idx(nr, j)] = phi[idx(nr - 1, j)];
+      double change = 0.0;
+      for (int i = 0; i < nr; ++i) {
+        change = std::max(change, std::abs(rhs[static_cast<std::size_t>(i)] - phi[idx(i, jg)]));
+        phi[idx(i, jg)] = rhs[static_cast<std::size_t>(i)];
+      }
+      if (change < 1e-12 || cos_t == 0.0) break;
     }
   }
 
