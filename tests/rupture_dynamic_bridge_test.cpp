@@ -116,10 +116,9 @@ TEST(DynamicBridge, LaplacianOnTheShearedSphereGridConverges) {
 }
 
 // Rung 4 (coarse): a bridge started from the exact equilibrium at S = 0.4, walls held still, keeps
-// the Young-Laplace pressure, neck and force after t = 0.15 on 36 cells (measured +2.8 %, the
-// force -0.6 %). The width's own error is larger, +3.5 % (the finest grid at eps = 0.0333 R in
-// dyn-static-bridge's limits in order), and this grid's negative error offsets part of it. Not 24
-// cells: there eps = 0.05 R and that error is +6.9 %.
+// the Young-Laplace pressure, neck and force after t = 0.15 on 36 cells (measured -0.7 %, the force
+// -0.7 %; the pressure +2.8 % before the wetting condition's correction at 8851f2d). Not 24 cells:
+// there eps = 0.05 R and the pressure is +2.7 % off.
 TEST(DynamicBridge, StaticBridgeKeepsTheYoungLaplaceEquilibrium) {
   BridgeParams bp = symmetric_bridge(0.1, pi / 6);
   const YoungLaplaceBridge yl(bp);
@@ -234,12 +233,12 @@ TEST(DynamicBridge, ImplicitViscosityFollowsTheExplicitRunWithFewerSteps) {
   EXPECT_NEAR(im.s.sharp_volume / ex.s.sharp_volume, 1.0, 1e-3);
 }
 
-// Rung 6 (coarse): with the interface width held at eps = 0.05 R, S* converges monotonically on
-// three grids of ratio 1.5 (measured 0.6630 / 0.6564 / 0.6511, ratio of differences 1.25). These
-// grids are not yet in the asymptotic range with the volume constraint (observed order 0.56; 1.14
-// without it, where 17-19 % of the liquid is lost): the scene dyn-grid-study checks the order on
-// 48 / 72 / 108 columns (1.56).
-TEST(DynamicBridge, RuptureDistanceConvergesAtFixedInterfaceWidth) {
+// Rung 6 (coarse): with the interface width held at eps = 0.05 R, S* hardly moves under refinement:
+// 0.6815 / 0.6796 / 0.6771 on 24 / 36 / 54 columns (0.65 %). These grids are not in the asymptotic range
+// (the differences grow; the scene dyn-grid-study checks the order on 48 / 72 / 108 columns), so the test
+// bounds the change: 1 % is half of the 1.8 % it was with the wetting condition on the wall row's phi
+// (0.6630 / 0.6564 / 0.6511, before 8851f2d), whose first-order error in dz / eps this would catch.
+TEST(DynamicBridge, RuptureDistanceHardlyMovesAtFixedInterfaceWidth) {
   // 65 s under the sanitizers, for code the shorter rupture tests run there as well
   if (wp::test::sanitized()) GTEST_SKIP() << "a Release-build physics test";
   std::vector<double> s;
@@ -248,9 +247,29 @@ TEST(DynamicBridge, RuptureDistanceConvergesAtFixedInterfaceWidth) {
     c.grid.cahn = 0.05 / (c.grid.r_out / n);
     s.push_back(stretch_to_rupture(c).rupture_distance);
   }
-  EXPECT_GT(s[0], s[1]);
-  EXPECT_GT(s[1], s[2]);
-  EXPECT_GT((s[0] - s[1]) / (s[1] - s[2]), 1.0) << s[0] << " " << s[1] << " " << s[2];
+  const auto [lo, hi] = std::minmax_element(s.begin(), s.end());
+  EXPECT_LT(*hi / *lo - 1.0, 0.01) << s[0] << " " << s[1] << " " << s[2];
+}
+
+// The wetting condition holds on the wall face: a held 30/30 bridge on 24 columns at eps = 1.5 dr has
+// the same pressure on 12 / 18 / 27 rows (measured 0.9720 / 0.9727 / 0.9714 averaged over t = 0.6-1.2,
+// 0.13 %). With (1 - phi^2) taken at the wall row's cell centre, half a cell off the wall (before 8851f2d),
+// the error was first order in dz / eps: 1.0548 / 1.0347 / 1.0184 (3.6 %). 0.5 % lies well between the two.
+TEST(DynamicBridge, WettingConditionHoldsOnTheWallFace) {
+  std::vector<double> p;
+  for (int nz : {12, 18, 27}) {
+    FlowCase c = sphere_bridge(24, 0.0, 1e-2);
+    c.grid.nz = nz;
+    DynamicBridge b(c);
+    double sum = 0.0, weight = 0.0;  // averaged over the second half, as the scene's holds (the last step is short)
+    while (b.state().time < 1.2) {
+      b.step(1.2);
+      if (b.state().time > 0.6) sum += b.state().liquid_pressure * b.dt(), weight += b.dt();
+    }
+    p.push_back(sum / weight);
+  }
+  const auto [lo, hi] = std::minmax_element(p.begin(), p.end());
+  EXPECT_LT(*hi / *lo - 1.0, 0.005) << p[0] << " " << p[1] << " " << p[2];
 }
 
 // The w^2 mobility weight stops most of the halo of dissolved liquid that w lets spread into the
