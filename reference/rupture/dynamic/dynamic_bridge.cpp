@@ -74,7 +74,9 @@ void validate(const FlowCase& c) {
 
 double clip(double phi) { return std::clamp(phi, -1.0, 1.0); }
 constexpr double kSharpClip = 0.999999;  // |phi| cap before atanh in the sharp fraction
-constexpr int kWettingSweeps = 30;       // at most, per wall and ghost fill (fill_wall_ghosts)
+constexpr int kWettingNewtonSteps = 20;  // at most, per wall and ghost fill (fill_wall_ghosts)
+constexpr double kWettingTolerance = 1e-12;  // on the ghosts' change
+constexpr double kWettingStiffness = 0.75;   // the largest beta C (fill_wall_ghosts)
 
 }  // namespace
 
@@ -210,9 +212,16 @@ struct DynamicBridge::Impl {
     }
   }
 
-  // One wall's ghost row. phi_f depends on the ghosts, so the row is solved in fixed-point sweeps from its last
-  // values; a sweep shrinks the change by about cos(theta) |phi_f| dz / (2 sqrt(2) eps), under 0.3 for
-  // eps = 1.5 dr on square cells (the sweeps' count is capped; the change is then below 1e-12 in practice).
+  static std::string wall_name(int side) { return side == 0 ? "lower wall" : "upper wall"; }
+
+  // One wall's ghost row. phi_f depends on the ghosts, so the row is solved by Newton steps from its last
+  // values: row i reads ghost_i + k (ghost_{i+1} - ghost_{i-1}) = F_i(ghost_i), F_i' = -beta C_i phi_f with
+  // C_i = cos(theta) z_eta / ((n_z - n_r z_xi / dr) sqrt(2) eps) and phi_f = phi_w + beta (ghost - phi_w) / 2.
+  // With beta C_i < 1 the root is unique. The face itself (beta = 1) is kept where C_i <= kWettingStiffness,
+  // the wall cells resolving the interface (the 30/30 bridges reach 0.71 at 1.5 dr); taller cells take phi_f
+  // nearer the wall row (beta C_i = kWettingStiffness), where at beta C_i >= 1 the gas (or liquid) beside the wall
+  // had no root near its bulk value and the fixed-point sweeps of 96c6979 did not converge (a run at eps = dr blew
+  // up). (Their clamp of phi_f to [-1, 1] also put a kink in F_i that Newton cycled across.)
   void fill_wall_ghosts(int side) {
     const int nr = g.nr(), nz = g.nz();
     const Wall& w = side == 0 ? c.lower : c.upper;
@@ -220,23 +229,29 @@ struct DynamicBridge::Impl {
     const double cos_t = w.kind == WallKind::symmetry ? 0.0 : std::cos(w.contact_angle);
     const double sgn = side == 0 ? 1.0 : -1.0;  // the fluid lies along +j (lower wall) or -j (upper)
     std::vector<double> lo(static_cast<std::size_t>(nr)), up(lo.size()), rhs(lo.size());
-    for (int sweep = 0; sweep < kWettingSweeps; ++sweep) {
+    for (int step = 0;; ++step) {
       for (int i = 0; i < nr; ++i) {
-        const double pw = phi[idx(i, jf)], pf = std::clamp(0.5 * (pw + phi[idx(i, jg)]), -1.0, 1.0);
-        const double want = sgn * -cos_t * (1.0 - pf * pf) / (std::sqrt(2.0) * eps);  // the +j derivative
         const Vec2 S = g.sz(i, jface);
         const double len = std::hypot(S.r, S.z), nr_ = S.r / len, nz_ = S.z / len;
         auto row_mean = [&](const Field& f, int di) { return 0.5 * (f[idx(i + di, jf)] + f[idx(i + di, jg)]); };
         const double z_xi = 0.5 * (row_mean(g.zc(), 1) - row_mean(g.zc(), -1));
         const double z_eta = g.zc()[idx(i, side == 0 ? 0 : nz)] - g.zc()[idx(i, side == 0 ? -1 : nz - 1)];
+        const double b = z_eta / (nz_ - nr_ * z_xi / g.dr());
+        const double k = -sgn * nr_ / (4.0 * g.dr()) * b, C = cos_t * b / (std::sqrt(2.0) * eps);
+        const double beta = std::min(1.0, kWettingStiffness / std::abs(C));
+        const double pw = phi[idx(i, jf)], ghost = phi[idx(i, jg)], pf = pw + 0.5 * beta * (ghost - pw);
+        // 1 - phi_f^2, continued beyond |phi_f| = 1 by its tangent (so that F_i stays monotone), and its derivative
+        const double wf = std::abs(pf) <= 1.0 ? 1.0 - pf * pf : -2.0 * (std::abs(pf) - 1.0);
+        const double dw = std::abs(pf) <= 1.0 ? -2.0 * pf : -2.0 * std::copysign(1.0, pf);
+        const double want = sgn * -cos_t * wf / (std::sqrt(2.0) * eps);  // the +j derivative
         // +j derivative = n_r (f_xi - f_eta z_xi / z_eta) / dr + n_z f_eta / z_eta, f_eta = phi(j) - phi(j - 1)
         // across the face, f_xi = (wall row + ghost row) / 4 differenced over i +- 1
         const double f_xi_wall = 0.25 * (phi[idx(i + 1, jf)] - phi[idx(i - 1, jf)]);
-        const double f_eta = (want - nr_ * f_xi_wall / g.dr()) * z_eta / (nz_ - nr_ * z_xi / g.dr());
-        const double k = -sgn * nr_ / (4.0 * g.dr()) * z_eta / (nz_ - nr_ * z_xi / g.dr());
-        // ghost_i + k (ghost_{i+1} - ghost_{i-1}) = rhs_i, the ghosts beyond the row mirrored
-        rhs[static_cast<std::size_t>(i)] = side == 0 ? pw - f_eta : pw + f_eta;
-        lo[static_cast<std::size_t>(i)] = -k, up[static_cast<std::size_t>(i)] = k;
+        const double f_eta = (want - nr_ * f_xi_wall / g.dr()) * b;
+        const double slope = 0.5 * beta * C * dw, diag = 1.0 - slope;  // F_i' and the Jacobian's diagonal
+        // the Newton step, row i divided by diag: ghost_i + (k / diag) (ghost_{i+1} - ghost_{i-1}) = rhs_i
+        rhs[static_cast<std::size_t>(i)] = ((side == 0 ? pw - f_eta : pw + f_eta) - slope * ghost) / diag;
+        lo[static_cast<std::size_t>(i)] = -k / diag, up[static_cast<std::size_t>(i)] = k / diag;
       }
       solve_ghost_row(lo, up, rhs);
       double change = 0.0;
@@ -244,7 +259,11 @@ struct DynamicBridge::Impl {
         change = std::max(change, std::abs(rhs[static_cast<std::size_t>(i)] - phi[idx(i, jg)]));
         phi[idx(i, jg)] = rhs[static_cast<std::size_t>(i)];
       }
-      if (change < 1e-12 || cos_t == 0.0) break;
+      if (change < kWettingTolerance || cos_t == 0.0) return;
+      if (step == kWettingNewtonSteps)
+        throw core::SolverError("dynamic bridge: the wetting condition on the " + wall_name(side) +
+                                " did not converge in " + std::to_string(kWettingNewtonSteps) + " Newton steps (t = " +
+                                core::format_value(time) + ", last change " + core::format_value(change) + ")");
     }
   }
 
