@@ -267,7 +267,8 @@ struct DynamicBridge::Impl {
     }
   }
 
-  // x_i + lo_i x_{i-1} + up_i x_{i+1} = d_i with x_{-1} = x_0, x_n = x_{n-1} (Thomas; |lo|, |up| << 1 / 2).
+  // x_i + lo_i x_{i-1} + up_i x_{i+1} = d_i with x_{-1} = x_0, x_n = x_{n-1} (Thomas, no pivoting: the rows have
+  // lo_i = -up_i, so an interior pivot is 1 + up_i up_{i-1} / pivot_{i-1}, at least 1 where the up_i share a sign).
   // x is returned in d. Without coupling (a plate, a mirror) x = d exactly.
   static void solve_ghost_row(const std::vector<double>& lo, const std::vector<double>& up, std::vector<double>& d) {
     const std::size_t n = d.size();
