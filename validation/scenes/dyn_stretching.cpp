@@ -199,10 +199,10 @@ std::string describe(const GridSeries& g) {
                      g.secs[0], g.secs[1], g.secs[2], g.steps[0], g.steps[1], g.steps[2]);
 }
 
-// The tied series' limits taken in order at Ca = 0.01 need a third width, eps = 0.0167 R: its S* on 72 / 108 /
-// 162 columns at eps / dr = 1.5 / 2.25 / 3.375 (0.7202 / 0.7194 / 0.7184, not monotone, so the finest grid's
-// is taken, as dyn-static-bridge does) was probed outside the report, since the 162-column run alone takes 9 min.
-constexpr double kProbedLimitAt0167 = 0.7184;
+// The tied series' limits taken in order at Ca = 0.01 need a third width, eps = 0.0167 R: its S* on 108 / 162
+// columns (eps / dr = 2.25 / 3.375; 72 columns is the tied series' medium grid) was probed at 7b0231a outside the
+// report, since the 162-column run alone takes 9 min.
+constexpr double kProbedAt0167On108 = 0.7186, kProbedAt0167On162 = 0.7170;
 
 // What the mobility holds as eps falls, and whether S* then has a sharp-interface limit: `held` and
 // `fixed_m` are the tied series with M eps and with M held; limit_wide, limit_mid the grid-converged S*
@@ -212,25 +212,32 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
                                 const Convergence& neck_fine, double limit_wide, double limit_mid, double eps_wide,
                                 double eps_mid, double neck_gap) {
   const double eps_fine = eps_mid * (eps_mid / eps_wide);  // the probed width: one more step of the same ratio
-  const Convergence widths = richardson(limit_wide, limit_mid, kProbedLimitAt0167, eps_wide / eps_mid);
-  const double ordered = widths.monotone ? widths.limit : kProbedLimitAt0167;
+  const Convergence at_fine = richardson(held.s[2], kProbedAt0167On108, kProbedAt0167On162, 1.5);
+  const Convergence widths = richardson(limit_wide, limit_mid, at_fine.limit, eps_wide / eps_mid);
+  const double ordered = widths.monotone ? widths.limit : at_fine.limit;
   const std::string verdict =
       widths.monotone ? fmt::format(
                             "the steps shrink ({:+.4f}, then {:+.4f}; observed order {:.2f}), toward a sharp-interface "
                             "limit of about {:.3f}",
-                            limit_mid - limit_wide, kProbedLimitAt0167 - limit_mid, widths.order, widths.limit)
+                            limit_mid - limit_wide, at_fine.limit - limit_mid, widths.order, widths.limit)
                       : fmt::format("the steps ({:+.4f}, then {:+.4f}) do not shrink: no limit on these widths",
-                                    limit_mid - limit_wide, kProbedLimitAt0167 - limit_mid);
+                                    limit_mid - limit_wide, at_fine.limit - limit_mid);
+  const std::string fine_series =
+      fmt::format("{:.4f} / {:.4f} / {:.4f} on 72 / 108 / 162 columns, ratio of differences {:.2f}, {}", held.s[2],
+                  kProbedAt0167On108, kProbedAt0167On162, at_fine.q,
+                  at_fine.monotone ? "Richardson's value taken" : "not monotone, so the finest grid's value is taken");
   return fmt::format(
       "Finding: what the mobility holds as eps falls decides whether S* has a sharp-interface limit at Ca = 0.01. "
       "The degenerate weight w confines the Cahn-Hilliard flux to the interface layer, so its sharp-interface limit "
       "is surface diffusion with a coefficient of order M eps (Cahn, Elliott & Novick-Cohen 1996; Lee, Muench & "
       "Sueli 2016). That diffusion moves the contact lines (no slip on the spheres) and gives the neck its last "
-      "thinning: on 48 x 32, S* is 0.850 / 0.717 / 0.654 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility, at "
-      "the reference width), against 0.645 / 0.629 / 0.617 at Ca = 1e-3 (probed with `wetparticles bridge-dynamic "
-      "--volume 0.1 --contact-angles-deg 30 --ca 0.001 --grid 48 --diffusion-length 0.05`). With M itself held "
+      "thinning: on 48 x 32, S* is 0.850 / 0.716 / 0.652 at l_d = 0.05 / 0.1 / 0.2 (dyn-contact-line-mobility, at "
+      "the reference width), against 0.643 / 0.627 / 0.614 at Ca = 1e-3 (probed at 7b0231a with `wetparticles "
+      "bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 --grid 48 --diffusion-length 0.05`). With M "
+      "itself held "
       "(MobilityScaling::fixed, the default before), M eps vanishes with eps and S* grows by a larger step at each "
-      "refinement ({:.4f}, above, and 0.7933 on 108 x 72, probed with `wetparticles bridge-dynamic --volume 0.1 "
+      "refinement ({:.4f}, above, and 0.7988 on 108 x 72, probed at 7b0231a with `wetparticles bridge-dynamic --volume "
+      "0.1 "
       "--contact-angles-deg 30 --ca 0.01 --grid 108 --mobility-scaling fixed`); taken in order, its grid-converged "
       "S* rose by about 0.035 each time eps fell by 1.5 (0.6753 / 0.7102 / 0.7463 at eps = 0.0375 / 0.0250 / "
       "0.0167 R, the report at 2ec2692, with the concave part of the double well explicit), as a growth in "
@@ -238,11 +245,14 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "with l_d given at eps = {} R), the tied series ({:.4f}, above) {}, and the fourth grid gives {:.4f} on 108 x "
       "72 (above). Taken in order (grid-converged at a fixed eps, then eps falling, as for the "
       "static bridge's pressure in dyn-static-bridge): {:.4f} at eps = {:.4f} R and {:.4f} at {:.4f} R (above), and "
-      "{:.4f} at {:.4f} R (the finest of 72 / 108 / 162 columns, not monotone: 0.7202 / 0.7194 / 0.7184; probed "
-      "with `--grid 162 --interface-cells 3.375`): {}. At eps = dr the tied series converges as well: 0.7230 / "
-      "0.7211 / 0.7197 on 48 / 72 / 108 columns (probed with `--interface-cells 1`); it rose (0.7569 / 0.7627 / "
-      "0.7697, the report at 8a6782f) while the concave part of the double well was explicit, whose drag grows "
-      "as dt / eps^2 and so is largest at eps = dr. The tied series' own "
+      "{:.4f} at {:.4f} R ({}; 108 and 162 columns probed with `--grid 108 --interface-cells 2.25` and `--grid 162 "
+      "--interface-cells 3.375`): {}. At eps = dr the tied series gives 0.7340 / 0.7362 / 0.7379 on 48 / 72 / 108 "
+      "columns (probed at 7b0231a with `--interface-cells 1`; at 96c6979, whose fixed-point solve of the wall "
+      "condition did not converge where the wall cells were too tall for the interface, the 72-column run blew up "
+      "beside the outer boundary). Before the wetting condition's correction at 96c6979, whose error in dz / eps is "
+      "largest at eps = dr, it was 0.7230 / 0.7211 / 0.7197, and it rose (0.7569 / 0.7627 / 0.7697, the report at "
+      "8a6782f) while the concave part of the double well was explicit, whose drag grows as dt / eps^2. The tied "
+      "series' own "
       "Richardson value ({:.4f}) lies {:.4f} {} the ordered {} ({:.4f}); the 1.5 dr runs differ from their widths' "
       "grid-converged S* by {:+.4f} and {:+.4f} at eps = {:.4f} and {:.4f} R: the resolution error of eps = 1.5 "
       "cells, which the tied series carries on every grid, here {:.1f} x smaller at the narrower width. The neck at S "
@@ -254,8 +264,8 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       held.conv.monotone
           ? fmt::format("converges: ratio of differences {:.2f}, observed order {:.2f}", held.conv.q, held.conv.order)
           : std::string("does not converge on these grids"),
-      fourth.s, limit_wide, eps_wide, limit_mid, eps_mid, kProbedLimitAt0167, eps_fine, verdict, held.conv.limit,
-      std::abs(held.conv.limit - ordered), held.conv.limit > ordered ? "above" : "below",
+      fourth.s, limit_wide, eps_wide, limit_mid, eps_mid, at_fine.limit, eps_fine, fine_series, verdict,
+      held.conv.limit, std::abs(held.conv.limit - ordered), held.conv.limit > ordered ? "above" : "below",
       widths.monotone ? "limit" : "finest width's S*", ordered, held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide,
       eps_mid, (held.s[0] - limit_wide) / (held.s[1] - limit_mid), neck_gap, held.neck[0], held.neck[1], held.neck[2],
       fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0], held.neck[2] - held.neck[1],
@@ -265,6 +275,27 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
           ? fmt::format(" (observed order {:.2f}, Richardson {:.4f}): the neck converges from 48 columns on",
                         neck_fine.order, neck_fine.limit)
           : std::string(": not monotone there either"));
+}
+
+// What the wetting condition's correction at 96c6979 changed in this scene's two grid series at a fixed width
+// and in the tied neck (the report at 46e2276 had them before it).
+std::string wetting_correction_finding(const GridSeries& fixed, const GridSeries& wide, const GridSeries& sharp,
+                                       const GridRun& fourth, const Convergence& neck_fine) {
+  return fmt::format(
+      "Finding (the wetting condition's correction at 96c6979, solved by Newton steps since 7b0231a, which took a "
+      "first-order error in dz / eps out of the wall rows): at eps = 0.0250 R fixed S* now falls by {:+.4f}, then "
+      "{:+.4f} (observed order {:.2f}), and at "
+      "0.0375 R by {:+.4f}, then {:+.4f} (order {:.2f}); before it, 0.7173 / 0.7144 / 0.7130 (order 1.68) and "
+      "0.7089 / 0.7026 / 0.7000 (order 2.15; the report at 46e2276). Both orders now lie above the scheme's formal "
+      "two, so the order check fails. We read it as the three grids not yet being in the asymptotic range: each "
+      "series starts at 1.5 cells across the interface, where terms of higher order in dr / eps add to the first "
+      "difference, and the first-order wall error had masked that. A fourth grid would tell (at 0.0375 R it needs "
+      "eps / dr = 5.06, above the command's bound of 4; not probed). The tied neck at S = 0.65 moves by {:+.1e}, "
+      "then {:+.1e} over 48 / 72 / 108 columns (ratio {:.2f}), by {:.2f} % of its value in all, where it fell "
+      "before (0.1372 / 0.1360 on 48 / 72 columns): not monotone at that level, so its check fails as well.",
+      fixed.s[1] - fixed.s[0], fixed.s[2] - fixed.s[1], fixed.conv.order, wide.s[1] - wide.s[0], wide.s[2] - wide.s[1],
+      wide.conv.order, sharp.neck[2] - sharp.neck[1], fourth.neck - sharp.neck[2], neck_fine.q,
+      100.0 * std::abs(fourth.neck - sharp.neck[1]) / fourth.neck);
 }
 
 void grid_study(SceneContext& ctx) {
@@ -380,6 +411,7 @@ void grid_study(SceneContext& ctx) {
       describe(sharp_constant), tied, describe(sharp_slow), eps_wide, describe(wide_slow)));
   ctx.we_got(sharp_limit_finding(sharp, sharp_fixed, fourth, neck_fine, wide.conv.limit, fixed.conv.limit, eps_wide,
                                  eps, kNeckGap));
+  ctx.we_got(wetting_correction_finding(fixed, wide, sharp, fourth, neck_fine));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
       "Finding: the constant weight keeps M itself as eps falls (its sharp-interface limit is bulk diffusion, "
@@ -397,19 +429,20 @@ void grid_study(SceneContext& ctx) {
           : std::string("It has no limit on these grids either.")));
   ctx.we_got(fmt::format(
       "Finding: at Ca = 1e-3 the tied series converges on these grids (the values above), and a fourth grid gives "
-      "0.6283 on 108 x 72 (probed with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 --ca 0.001 "
-      "--grid 108`; the finest grid above: {:.4f}). Taken in order, the limits show S* rising as eps falls at this "
-      "speed: grid-converged {:.4f} at "
-      "eps = {:.4f} R (above) and about 0.630 at 0.0250 R (0.6292 / 0.6303 / 0.6302 on 48 / 72 / 108 columns, "
-      "within 0.2 % but not monotone; probed with `--ca 0.001 --grid 108 --interface-cells 3.375`, where the "
-      "mobility's scaling leaves M as it was). Two widths cannot show whether that rise stops; a third (162 columns "
-      "at this Ca) costs about an hour. At Ca = 1e-3 the bridge breaks within 1-5 % past the quasi-static fold, "
+      "0.6324 on 108 x 72 (probed at 7b0231a with `wetparticles bridge-dynamic --volume 0.1 --contact-angles-deg 30 "
+      "--ca 0.001 --grid 108`, 8 min; the finest grid above: {:.4f}). Taken in order, the limits show S* rising as "
+      "eps falls at this speed: grid-converged {:.4f} at eps = {:.4f} R (above) and 0.627 at 0.0250 R ({:.4f} / "
+      "0.6270 / 0.6270 on 48 / 72 / 108 columns, converged within 0.05 %; probed at 7b0231a with `--ca 0.001 --grid "
+      "108 "
+      "--interface-cells 3.375`, where the mobility's scaling leaves M as it was). Two widths cannot show whether "
+      "that rise stops; a third (162 columns at this Ca) would cost about half an hour. At Ca = 1e-3 the bridge breaks "
+      "within 1-5 % past the quasi-static fold, "
       "where it collapses on its own, and S* depends on l_d seven times less than at Ca = 0.01. The liquid that the "
       "Cahn-Hilliard step moves out of phi > 0 (put back by the volume constraint) is a property of the model at a "
       "given eps. It is the liquid's equilibrium bulk shift in a halo of gas next to the interface (phi about -0.97 "
       "where mu_c ~ 3, about the bulk value mu_c eps sqrt(2) / 3 above -1). It falls with eps (the amounts put back "
       "above).",
-      sharp_slow.s.back(), wide_slow.conv.limit, eps_wide));
+      sharp_slow.s.back(), wide_slow.conv.limit, eps_wide, sharp_slow.s[1]));
   ctx.we_got(
       "Finding (probed at eps = dr, the default before, and before 3293d29): the neck's pinch-off is driven by "
       "Cahn-Hilliard diffusion, not by the contact lines. Navier slip on the spheres hardly moves S*: l_s = 0.3 R "
