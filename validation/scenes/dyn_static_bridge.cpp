@@ -477,6 +477,7 @@ void run(SceneContext& ctx) {
   std::string got;
   std::vector<double> own_neck;       // the model's P against the exact P of a meniscus with the model's neck, - 1
   std::vector<double> amplification;  // (1 / r_neck + |kappa_meridian|) / P of the exact meniscus
+  bool errors_fall = true;            // every case's pressure error falls from grid to grid
   for (const Case& k : cases) {
     const Meniscus exact = meniscus(k, 0.1);
     const double neck = exact.neck, neck_z = exact.neck_z, p_neck = exact.pressure;
@@ -492,6 +493,7 @@ void run(SceneContext& ctx) {
       sp.push_back(last.max_speed * 1e-2);  // spurious-current capillary number Ca |u|
       dv.push_back(last.drift);
     }
+    errors_fall = errors_fall && std::is_sorted(ep.rbegin(), ep.rend()) && ep.front() > ep.back();
     const std::string name = fmt::format("theta {:.0f}/{:.0f} Bo {}", k.ti, k.tj, k.bond);
     cols.push_back({"pressure error " + name + " (-)", ep});
     cols.push_back({"neck error " + name + " (-)", en});
@@ -550,8 +552,8 @@ void run(SceneContext& ctx) {
       "ordered limit 0.8023, outside its range, and the caps' 0.0333 R series not monotone; the 30/30 bridge's 0.05 R "
       "series was monotone (ratio 1.23) and was not after it, before the wetting condition's correction (96c6979). "
       "The numbers marked probed in the cap finding above were taken with the former mean. "
-      "Finding: the neck is right on every grid, and at the default eps = {} dr the pressure's error falls as the "
-      "grid is refined (the errors above). Against the exact meniscus that has the model's own neck, the pressure is "
+      "Finding: the neck is right on every grid, and at the default eps = {} dr the pressure's error {} (the errors "
+      "above). Against the exact meniscus that has the model's own neck, the pressure is "
       "{} to {} off. At the neck P = 1 / r_neck + kappa_meridian is the difference of two curvatures, each {:.1f} to "
       "{:.1f} times P in size (summed), so a relative error in the capillary pressure of the two is amplified that "
       "much; the drop and the thread at this width are 0-3 % low (dyn-static-drop, dyn-interface-pinning). With eps "
@@ -562,12 +564,12 @@ void run(SceneContext& ctx) {
       "the grid does not fall: the pressure's error grew under refinement (+0.5 / -1.8 / -3.0 % on 24 / 36 / 54 "
       "columns for 30/30 at 1.5 dr, -4.7 % on 122), and a 30 deg cap on a sphere was 9 % low. The ghosts now solve "
       "the condition as the fluxes see it (a tridiagonal system along each wall row; plates and mirror planes are "
-      "unchanged). The limits taken in order (above) still give the exact meniscus: at a fixed eps the pressure "
-      "converges under grid refinement, now by differences of 0-1.5 % that are not always monotone, and the "
-      "grid-converged pressures fall toward Young-Laplace as eps falls (the diffuse-interface error, O(eps), is "
-      "positive here). The tied eps = 2 dr series now falls toward Young-Laplace from above; its first-order "
-      "Richardson value undershoots, as the O(eps) and the grid errors mix. ",
-      GridParams{}.cahn, pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
+      "unchanged). At that commit the limits taken in order still gave the exact meniscus: at a fixed eps the "
+      "pressure converged under grid refinement, by differences of 0-1.5 % that were not always monotone, and the "
+      "grid-converged pressures fell toward Young-Laplace as eps fell (the diffuse-interface error, O(eps), is "
+      "positive here). ",
+      GridParams{}.cahn, errors_fall ? "falls as the grid is refined" : "does not fall steadily as the grid is refined",
+      pc(*own_lo), pc(*own_hi), *amp_lo, *amp_hi);
   ctx.write_csv("dyn-static-bridge.csv", cols);
   ctx.figure(fig);
   ctx.thesis_states(
