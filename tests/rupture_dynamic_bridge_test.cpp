@@ -272,6 +272,20 @@ TEST(DynamicBridge, WettingConditionHoldsOnTheWallFace) {
   EXPECT_LT(*hi / *lo - 1.0, 0.005) << p[0] << " " << p[1] << " " << p[2];
 }
 
+// The wall condition is solved where the wall cells are too tall for the interface: at eps = dr the cells
+// beside the outer boundary reach cos(theta) h / (sqrt(2) eps) > 1 as the bridge stretches (1.04 on 72 columns,
+// probed), where the face's condition has no root near the gas's bulk value. There phi_f is taken nearer the
+// wall row (beta C = 0.75) and the run reaches rupture; taking the face itself, Newton's steps did not
+// converge on this grid, and the fixed-point sweeps of 96c6979 blew up on 72 columns.
+TEST(DynamicBridge, WettingConditionHoldsWhereTheWallCellsAreTall) {
+  if (wp::test::sanitized()) GTEST_SKIP() << "a Release-build physics test";  // 4 s in Release
+  FlowCase c = sphere_bridge(48, 1.0, 1e-2);
+  c.grid.cahn = 1.0;
+  DynamicRupture r;
+  EXPECT_NO_THROW(r = stretch_to_rupture(c));
+  EXPECT_GT(r.rupture_distance, 0.6);  // past the quasi-static S*, 0.612, as every run at this Ca
+}
+
 // The w^2 mobility weight stops most of the halo of dissolved liquid that w lets spread into the
 // gas (measured on 24 x 16 at Ca = 1e-3: drift 5.4 % against 12.8 %), at the cost of stiffer contact
 // lines (a later rupture). (On this coarse grid the halo of w reaches the outlet at r = 0.8 and a
