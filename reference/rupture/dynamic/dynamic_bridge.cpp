@@ -76,7 +76,7 @@ double clip(double phi) { return std::clamp(phi, -1.0, 1.0); }
 constexpr double kSharpClip = 0.999999;  // |phi| cap before atanh in the sharp fraction
 constexpr int kWettingNewtonSteps = 20;  // at most, per wall and ghost fill (fill_wall_ghosts)
 constexpr double kWettingTolerance = 1e-12;  // on the ghosts' change
-constexpr double kWettingStiffness = 0.75;   // the largest beta C (fill_wall_ghosts)
+constexpr double kWettingStiffness = 0.75;   // the largest beta C: above the 30/30 bridges' 0.71 at 1.5 dr, below 1
 
 }  // namespace
 
