@@ -117,7 +117,7 @@ TEST(DynamicBridge, LaplacianOnTheShearedSphereGridConverges) {
 
 // Rung 4 (coarse): a bridge started from the exact equilibrium at S = 0.4, walls held still, keeps
 // the Young-Laplace pressure, neck and force after t = 0.15 on 36 cells (measured -0.7 %, the force
-// -0.7 %; the pressure +2.8 % before the wetting condition's correction at 8851f2d). Not 24 cells:
+// -0.7 %; the pressure +2.8 % before the wetting condition's correction at 96c6979). Not 24 cells:
 // there eps = 0.05 R and the pressure is +2.7 % off.
 TEST(DynamicBridge, StaticBridgeKeepsTheYoungLaplaceEquilibrium) {
   BridgeParams bp = symmetric_bridge(0.1, pi / 6);
@@ -237,7 +237,7 @@ TEST(DynamicBridge, ImplicitViscosityFollowsTheExplicitRunWithFewerSteps) {
 // 0.6815 / 0.6796 / 0.6771 on 24 / 36 / 54 columns (0.65 %). These grids are not in the asymptotic range
 // (the differences grow; the scene dyn-grid-study checks the order on 48 / 72 / 108 columns), so the test
 // bounds the change: 1 % is half of the 1.8 % it was with the wetting condition on the wall row's phi
-// (0.6630 / 0.6564 / 0.6511, before 8851f2d), whose first-order error in dz / eps this would catch.
+// (0.6630 / 0.6564 / 0.6511, before 96c6979), whose first-order error in dz / eps this would catch.
 TEST(DynamicBridge, RuptureDistanceHardlyMovesAtFixedInterfaceWidth) {
   // 65 s under the sanitizers, for code the shorter rupture tests run there as well
   if (wp::test::sanitized()) GTEST_SKIP() << "a Release-build physics test";
@@ -253,7 +253,7 @@ TEST(DynamicBridge, RuptureDistanceHardlyMovesAtFixedInterfaceWidth) {
 
 // The wetting condition holds on the wall face: a held 30/30 bridge on 24 columns at eps = 1.5 dr has
 // the same pressure on 12 / 18 / 27 rows (measured 0.9720 / 0.9727 / 0.9714 averaged over t = 0.6-1.2,
-// 0.13 %). With (1 - phi^2) taken at the wall row's cell centre, half a cell off the wall (before 8851f2d),
+// 0.13 %). With (1 - phi^2) taken at the wall row's cell centre, half a cell off the wall (before 96c6979),
 // the error was first order in dz / eps: 1.0548 / 1.0347 / 1.0184 (3.6 %). 0.5 % lies well between the two.
 TEST(DynamicBridge, WettingConditionHoldsOnTheWallFace) {
   std::vector<double> p;
