@@ -277,25 +277,31 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
           : std::string(": not monotone there either"));
 }
 
-// What the wetting condition's correction at 96c6979 changed in this scene's two grid series at a fixed width
-// and in the tied neck (the report at 46e2276 had them before it).
+// What the wetting condition's correction at 96c6979 changed in this scene's two grid series at fixed widths
+// eps and eps_wide and in the tied neck (the report at 46e2276 had them before it).
 std::string wetting_correction_finding(const GridSeries& fixed, const GridSeries& wide, const GridSeries& sharp,
-                                       const GridRun& fourth, const Convergence& neck_fine) {
+                                       const GridRun& fourth, const Convergence& neck_fine, double eps,
+                                       double eps_wide) {
+  const bool above_two = fixed.conv.order > 2.0 && wide.conv.order > 2.0;
+  const std::string orders =
+      above_two
+          ? "Both orders now lie above the scheme's formal two, so the order check fails. We read it as the three "
+            "grids not yet being in the asymptotic range: each series starts at 1.5 cells across the interface, "
+            "where terms of higher order in dr / eps add to the first difference, and the first-order wall error "
+            "had masked that. A fourth grid would tell (at 0.0375 R it needs eps / dr = 5.06, above the command's "
+            "bound of 4; not probed)."
+          : fmt::format("The checked order (at eps = {:.4f} R) is {:.2f}.", eps, fixed.conv.order);
   return fmt::format(
       "Finding (the wetting condition's correction at 96c6979, solved by Newton steps since 7b0231a, which took a "
-      "first-order error in dz / eps out of the wall rows): at eps = 0.0250 R fixed S* now falls by {:+.4f}, then "
-      "{:+.4f} (observed order {:.2f}), and at "
-      "0.0375 R by {:+.4f}, then {:+.4f} (order {:.2f}); before it, 0.7173 / 0.7144 / 0.7130 (order 1.68) and "
-      "0.7089 / 0.7026 / 0.7000 (order 2.15; the report at 46e2276). Both orders now lie above the scheme's formal "
-      "two, so the order check fails. We read it as the three grids not yet being in the asymptotic range: each "
-      "series starts at 1.5 cells across the interface, where terms of higher order in dr / eps add to the first "
-      "difference, and the first-order wall error had masked that. A fourth grid would tell (at 0.0375 R it needs "
-      "eps / dr = 5.06, above the command's bound of 4; not probed). The tied neck at S = 0.65 moves by {:+.1e}, "
-      "then {:+.1e} over 48 / 72 / 108 columns (ratio {:.2f}), by {:.2f} % of its value in all, where it fell "
-      "before (0.1372 / 0.1360 on 48 / 72 columns): not monotone at that level, so its check fails as well.",
-      fixed.s[1] - fixed.s[0], fixed.s[2] - fixed.s[1], fixed.conv.order, wide.s[1] - wide.s[0], wide.s[2] - wide.s[1],
-      wide.conv.order, sharp.neck[2] - sharp.neck[1], fourth.neck - sharp.neck[2], neck_fine.q,
-      100.0 * std::abs(fourth.neck - sharp.neck[1]) / fourth.neck);
+      "first-order error in dz / eps out of the wall rows): at eps = {:.4f} R fixed S* now falls by {:+.4f}, then "
+      "{:+.4f} (observed order {:.2f}), and at {:.4f} R by {:+.4f}, then {:+.4f} (order {:.2f}); before it, 0.7173 / "
+      "0.7144 / 0.7130 (order 1.68) and 0.7089 / 0.7026 / 0.7000 (order 2.15; the report at 46e2276). {} The tied "
+      "neck at S = 0.65 moves by {:+.1e}, then {:+.1e} over 48 / 72 / 108 columns (ratio {:.2f}), by {:.2f} % of its "
+      "value in all, where it fell before (0.1372 / 0.1360 on 48 / 72 columns): {}.",
+      eps, fixed.s[1] - fixed.s[0], fixed.s[2] - fixed.s[1], fixed.conv.order, eps_wide, wide.s[1] - wide.s[0],
+      wide.s[2] - wide.s[1], wide.conv.order, orders, sharp.neck[2] - sharp.neck[1], fourth.neck - sharp.neck[2],
+      neck_fine.q, 100.0 * std::abs(fourth.neck - sharp.neck[1]) / fourth.neck,
+      neck_fine.monotone ? "monotone, so its check passes" : "not monotone at that level, so its check fails as well");
 }
 
 void grid_study(SceneContext& ctx) {
@@ -411,7 +417,7 @@ void grid_study(SceneContext& ctx) {
       describe(sharp_constant), tied, describe(sharp_slow), eps_wide, describe(wide_slow)));
   ctx.we_got(sharp_limit_finding(sharp, sharp_fixed, fourth, neck_fine, wide.conv.limit, fixed.conv.limit, eps_wide,
                                  eps, kNeckGap));
-  ctx.we_got(wetting_correction_finding(fixed, wide, sharp, fourth, neck_fine));
+  ctx.we_got(wetting_correction_finding(fixed, wide, sharp, fourth, neck_fine, eps, eps_wide));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
       "Finding: the constant weight keeps M itself as eps falls (its sharp-interface limit is bulk diffusion, "

@@ -75,7 +75,7 @@ void validate(const FlowCase& c) {
 double clip(double phi) { return std::clamp(phi, -1.0, 1.0); }
 constexpr double kSharpClip = 0.999999;  // |phi| cap before atanh in the sharp fraction
 constexpr int kWettingNewtonSteps = 20;  // at most, per wall and ghost fill (fill_wall_ghosts)
-constexpr double kWettingTolerance = 1e-12;  // on the ghosts' change
+constexpr double kWettingTolerance = 1e-12;  // on the ghosts' change: Newton's, quadratic, reaches it in a few steps
 constexpr double kWettingStiffness = 0.75;   // the largest beta C: above the 30/30 bridges' 0.71 at 1.5 dr, below 1
 
 }  // namespace
@@ -192,13 +192,13 @@ struct DynamicBridge::Impl {
 
   // Phase field: the wetting condition n . grad phi = -cos(theta) (1 - phi_f^2) / (sqrt(2) eps) (n into the
   // fluid) sets the wall ghosts; symmetry planes are theta = 90 deg. phi_f is the wall face's phi, the mean of the
-  // wall row's and the ghost's. (The wall row's phi alone, half a cell off the wall, as up to 3bd73f5, was a
-  // first-order error in dz / eps that grows with cos(theta): a held 30/30 bridge at eps = 0.05 R on 36 columns
-  // had P = 1.053 / 1.035 / 1.022 / 1.016 on 16 / 24 / 36 / 48 rows, and its fixed-width grid series diverged.)
-  // n . grad phi is the wall face's gradient as the fluxes take it (grad_zface: its along-row difference is
-  // the mean of the wall row's and the ghost row's), so on a sloped wall (n_r != 0) each ghost depends on its
-  // neighbours': a tridiagonal system along the row. (Taking the wall row's difference alone, as before
-  // 3293d29, applied a different angle than asked; on a plate the two are the same.)
+  // wall row's and the ghost's (nearer the wall row where the cells are too tall: fill_wall_ghosts). (The wall row's
+  // phi alone, half a cell off the wall, as up to 3bd73f5, was a first-order error in dz / eps that grows with
+  // cos(theta): a held 30/30 bridge at eps = 0.05 R on 36 columns had P = 1.053 / 1.035 / 1.022 / 1.016 on 16 / 24 / 36
+  // / 48 rows, and its fixed-width grid series diverged.) n . grad phi is the wall face's gradient as the fluxes take
+  // it (grad_zface: its along-row difference is the mean of the wall row's and the ghost row's), so on a sloped wall
+  // (n_r != 0) each ghost depends on its neighbours': a tridiagonal system along the row. (Taking the wall row's
+  // difference alone, as before 3293d29, applied a different angle than asked; on a plate the two are the same.)
   void fill_phi_ghosts() {
     const int nr = g.nr(), nz = g.nz();
     for (int j = 0; j < nz; ++j) {
@@ -228,30 +228,38 @@ struct DynamicBridge::Impl {
     const int jf = side == 0 ? 0 : nz - 1, jg = side == 0 ? -1 : nz, jface = side == 0 ? 0 : nz;
     const double cos_t = w.kind == WallKind::symmetry ? 0.0 : std::cos(w.contact_angle);
     const double sgn = side == 0 ? 1.0 : -1.0;  // the fluid lies along +j (lower wall) or -j (upper)
+    // the row's geometry, fixed over the Newton steps: f_eta = (want - t) b across the face, the coupling k and C
+    struct Row {
+      double b, k, C, beta, t;
+    };
+    std::vector<Row> rows(static_cast<std::size_t>(nr));
+    for (int i = 0; i < nr; ++i) {
+      const Vec2 S = g.sz(i, jface);
+      const double len = std::hypot(S.r, S.z), nr_ = S.r / len, nz_ = S.z / len;
+      auto row_mean = [&](const Field& f, int di) { return 0.5 * (f[idx(i + di, jf)] + f[idx(i + di, jg)]); };
+      const double z_xi = 0.5 * (row_mean(g.zc(), 1) - row_mean(g.zc(), -1));
+      const double z_eta = g.zc()[idx(i, side == 0 ? 0 : nz)] - g.zc()[idx(i, side == 0 ? -1 : nz - 1)];
+      // +j derivative = n_r (f_xi - f_eta z_xi / z_eta) / dr + n_z f_eta / z_eta, f_eta = phi(j) - phi(j - 1)
+      // across the face, f_xi = (wall row + ghost row) / 4 differenced over i +- 1
+      const double f_xi_wall = 0.25 * (phi[idx(i + 1, jf)] - phi[idx(i - 1, jf)]);
+      const double b = z_eta / (nz_ - nr_ * z_xi / g.dr()), C = cos_t * b / (std::sqrt(2.0) * eps);
+      const double beta = std::abs(C) > kWettingStiffness ? kWettingStiffness / std::abs(C) : 1.0;
+      rows[static_cast<std::size_t>(i)] = {b, -sgn * nr_ / (4.0 * g.dr()) * b, C, beta, nr_ * f_xi_wall / g.dr()};
+    }
     std::vector<double> lo(static_cast<std::size_t>(nr)), up(lo.size()), rhs(lo.size());
     for (int step = 0;; ++step) {
       for (int i = 0; i < nr; ++i) {
-        const Vec2 S = g.sz(i, jface);
-        const double len = std::hypot(S.r, S.z), nr_ = S.r / len, nz_ = S.z / len;
-        auto row_mean = [&](const Field& f, int di) { return 0.5 * (f[idx(i + di, jf)] + f[idx(i + di, jg)]); };
-        const double z_xi = 0.5 * (row_mean(g.zc(), 1) - row_mean(g.zc(), -1));
-        const double z_eta = g.zc()[idx(i, side == 0 ? 0 : nz)] - g.zc()[idx(i, side == 0 ? -1 : nz - 1)];
-        const double b = z_eta / (nz_ - nr_ * z_xi / g.dr());
-        const double k = -sgn * nr_ / (4.0 * g.dr()) * b, C = cos_t * b / (std::sqrt(2.0) * eps);
-        const double beta = std::min(1.0, kWettingStiffness / std::abs(C));
-        const double pw = phi[idx(i, jf)], ghost = phi[idx(i, jg)], pf = pw + 0.5 * beta * (ghost - pw);
+        const Row& q = rows[static_cast<std::size_t>(i)];
+        const double pw = phi[idx(i, jf)], ghost = phi[idx(i, jg)], pf = pw + 0.5 * q.beta * (ghost - pw);
         // 1 - phi_f^2, continued beyond |phi_f| = 1 by its tangent (so that F_i stays monotone), and its derivative
         const double wf = std::abs(pf) <= 1.0 ? 1.0 - pf * pf : -2.0 * (std::abs(pf) - 1.0);
         const double dw = std::abs(pf) <= 1.0 ? -2.0 * pf : -2.0 * std::copysign(1.0, pf);
         const double want = sgn * -cos_t * wf / (std::sqrt(2.0) * eps);  // the +j derivative
-        // +j derivative = n_r (f_xi - f_eta z_xi / z_eta) / dr + n_z f_eta / z_eta, f_eta = phi(j) - phi(j - 1)
-        // across the face, f_xi = (wall row + ghost row) / 4 differenced over i +- 1
-        const double f_xi_wall = 0.25 * (phi[idx(i + 1, jf)] - phi[idx(i - 1, jf)]);
-        const double f_eta = (want - nr_ * f_xi_wall / g.dr()) * b;
-        const double slope = 0.5 * beta * C * dw, diag = 1.0 - slope;  // F_i' and the Jacobian's diagonal
+        const double f_eta = (want - q.t) * q.b;
+        const double slope = 0.5 * q.beta * q.C * dw, diag = 1.0 - slope;  // F_i' and the Jacobian's diagonal
         // the Newton step, row i divided by diag: ghost_i + (k / diag) (ghost_{i+1} - ghost_{i-1}) = rhs_i
         rhs[static_cast<std::size_t>(i)] = ((side == 0 ? pw - f_eta : pw + f_eta) - slope * ghost) / diag;
-        lo[static_cast<std::size_t>(i)] = -k / diag, up[static_cast<std::size_t>(i)] = k / diag;
+        lo[static_cast<std::size_t>(i)] = -q.k / diag, up[static_cast<std::size_t>(i)] = q.k / diag;
       }
       solve_ghost_row(lo, up, rhs);
       double change = 0.0;
