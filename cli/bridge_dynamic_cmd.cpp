@@ -152,7 +152,7 @@ void run(const DynamicArgs& a) {
   flow.diffusion_length = a.diffusion_length;
   flow.slip_length = a.slip_length;  // validated with the flow: [0, 1]
   dyn::GridParams grid = parse_grid(a.grid);
-  core::require_range("interface_cells", a.interface_cells, 0.5, 4.0);
+  core::require_range("interface_cells", a.interface_cells, 0.5, dyn::kMaxCahn);
   grid.cahn = a.interface_cells;
   grid.mobility_weight = parse_mobility_weight(a.mobility_weight);
   grid.mobility_scaling = parse_mobility_scaling(a.mobility_scaling);
@@ -245,7 +245,9 @@ void add_bridge_dynamic(CLI::App& app) {
   sub->add_option("--viscosity-ratio", a->viscosity_ratio, "mu_gas / mu_liquid, (0, 1]; default air over water")->capture_default_str();
   sub->add_option("--grid", a->grid, "coarse, medium, fine or N (nr = N, nz = round(2N/3), N in [12, 2048])")->capture_default_str();
   sub->add_option("--interface-cells", a->interface_cells,
-                  "Interface width eps in radial cells, [0.5, 4] (hold eps / R fixed across grids for a grid study)")
+                  fmt::format("Interface width eps in radial cells, [0.5, {}] (hold eps / R fixed across grids for a "
+                              "grid study)",
+                              dyn::kMaxCahn))
       ->capture_default_str();
   sub->add_option("--slip-length", a->slip_length, "Navier slip length l_s / R on the spheres, [0, 1]; 0: no slip")
       ->capture_default_str();

@@ -49,7 +49,7 @@ TEST(BridgeDynamicCli, BadInputNamesParameterValueAndRange) {
   expect_bad("--ca 0.1 --initial-separation 0.5 --snapshots 3.5",
              "snapshot separation = 3.5 is outside the allowed range (initial_separation = 0.5, 3]");
   expect_bad("--ca 0.1 --snapshots 0.6,x", "snapshots: 'x' is not a number");
-  expect_bad("--ca 0.1 --interface-cells 5", "interface_cells = 5 is outside the allowed range [0.5, 4]");
+  expect_bad("--ca 0.1 --interface-cells 9", "interface_cells = 9 is outside the allowed range [0.5, 8]");
   expect_bad("--ca 0.1 --diffusion-length 0", "diffusion_length = 0 is outside the allowed range (0, 1]");
   expect_bad("--ca 0.1 --mobility-weight cubic", "mobility_weight: 'cubic' is not constant, w or w2");
   expect_bad("--ca 0.1 --mobility-scaling linear", "mobility_scaling: 'linear' is not sharp-limit or fixed");

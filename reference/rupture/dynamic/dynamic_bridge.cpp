@@ -67,7 +67,7 @@ void validate(const FlowCase& c) {
   core::require_range("nz", g.nz, 8, 2048);
   const bool spheres = c.lower.kind == WallKind::sphere || c.upper.kind == WallKind::sphere;
   core::require_range("r_out", g.r_out, 1e-3, spheres ? 0.99 : 100.0);
-  core::require_range("cahn", g.cahn, 0.5, 4.0);
+  core::require_range("cahn", g.cahn, 0.5, kMaxCahn);
   core::require_range("cfl", g.cfl, 1e-3, 1.0);
   if (!c.liquid) throw core::InputError("liquid: the initial interface (a LiquidDistance) is required");
 }

@@ -97,11 +97,15 @@ enum class PhaseAdvection { van_leer, central };
 enum class VolumeConstraint { none, interface_shift };
 
 // The grid and the phase-field resolution.
+// The widest interface in cells that GridParams accepts: a fixed eps held over four grids of ratio 1.5
+// from 1.5 cells reaches 1.5 * 1.5^3 = 5.06 cells (dyn-grid-study).
+constexpr double kMaxCahn = 8.0;
+
 struct GridParams {
   int nr = 96;           // cells in r, [8, 2048]
   int nz = 64;           // cells between the walls, [8, 2048]
   double r_out = 0.8;    // outer (pressure) boundary r / R, (0, 0.99] for spheres
-  // Interface width eps in units of the radial cell size dr, [0.5, 4]. 1.5: at eps = dr the discrete
+  // Interface width eps in units of the radial cell size dr, [0.5, kMaxCahn]. 1.5: at eps = dr the discrete
   // interface's energy depends on its position in the cell (+-1e-3, discrete_interface_tension.hpp),
   // which the Laplace pressure picks up times radius / dr (-12 % on a thread 17 cells in radius);
   // at 1.5 dr that potential is 260 x weaker (scene dyn-interface-pinning).
