@@ -97,9 +97,9 @@ double pressure_for_neck(const Case& k, const Meniscus& a, double neck) {
   return a.pressure + (b.pressure - a.pressure) * (neck - a.neck) / (b.neck - a.neck);
 }
 
-// The sharp-interface limit taken in order: at each of three widths, eps = 1.5 dr of the three `coarsest`
+// The sharp-interface limit taken in order: at each of three or more widths, eps = 1.5 dr of the `coarsest`
 // column counts (in a constant ratio), the value on n0, r n0 and r^2 n0 columns (r = grid_ratio) at that fixed eps and
-// its grid-converged (Richardson) value, then those values extrapolated to eps -> 0.
+// its grid-converged (Richardson) value, then the finest three widths' values extrapolated to eps -> 0.
 struct LimitStudy {
   std::string what;       // the checks' subject, e.g. "pressure, theta 30/30"
   std::string symbol;     // the value's name in the text, e.g. "P"
@@ -134,40 +134,48 @@ std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
                                      : fmt::format("not monotone: the finest grid's {} is taken", s.symbol));
   }
   // eps -> 0: Richardson with the formal orders 1 and 2 and with the observed order bracket the limit.
-  const Convergence e = richardson(limits[0], limits[1], limits[2], eps_ratio);
-  std::vector<double> ends{richardson_limit(limits[1], limits[2], eps_ratio, 1.0),
-                           richardson_limit(limits[1], limits[2], eps_ratio, 2.0)};
+  const std::size_t m = limits.size();
+  const Convergence e = richardson(limits[m - 3], limits[m - 2], limits[m - 1], eps_ratio);
+  std::vector<double> ends{richardson_limit(limits[m - 2], limits[m - 1], eps_ratio, 1.0),
+                           richardson_limit(limits[m - 2], limits[m - 1], eps_ratio, 2.0)};
   if (e.monotone) ends.push_back(e.limit);
-  const double margin = grid_gci[2] * std::abs(limits[2]);
+  const double margin = grid_gci[m - 1] * std::abs(limits[m - 1]);
   const double lo = *std::min_element(ends.begin(), ends.end()) - margin,
                hi = *std::max_element(ends.begin(), ends.end()) + margin;
   ctx.check_true(
-      s.what + ": sharp-interface limit (grid-converged at each eps, then eps -> 0) against " + s.reference,
+      s.what + ": sharp-interface limit (grid-converged at each eps, then eps -> 0" +
+          (m > 3 ? " over the finest three widths" : "") + ") against " + s.reference,
       fmt::format("{:.4f} in [{:.4f}, {:.4f}]", s.exact, lo, hi),
-      fmt::format("{:.4f}", e.monotone ? e.limit : limits[2]), s.exact >= lo && s.exact <= hi,
+      fmt::format("{:.4f}", e.monotone ? e.limit : limits[m - 1]), s.exact >= lo && s.exact <= hi,
       "the range of the eps -> 0 extrapolations with the formal orders 1 and 2 and the observed order, widened by "
       "the finest width's grid convergence index (Roache, factor of safety 1.25)");
   ctx.write_csv(
       s.csv,
       {{"eps (R)", widths}, {fmt::format("grid-converged {} (-)", s.symbol), limits}, {"grid GCI (-)", grid_gci}});
+  std::string coarse;
+  if (m > 3) {  // what the coarsest three widths alone gave
+    const Convergence c = richardson(limits[0], limits[1], limits[2], eps_ratio);
+    coarse = fmt::format(
+        "; from the coarsest three widths alone it was {} (observed order {:.2f}), {:.4f} / {:.4f} with the orders 1 / "
+        "2",
+        c.monotone ? fmt::format("{:.4f}", c.limit) : std::string("not monotone"), c.order,
+        richardson_limit(limits[1], limits[2], eps_ratio, 1.0), richardson_limit(limits[1], limits[2], eps_ratio, 2.0));
+  }
   return fmt::format(
-      "The limits taken in order, {} ({} {} {:.4f}): {}then eps -> 0: {} (observed order {:.2f}), {:.4f} / {:.4f} "
-      "with the orders 1 / 2. ",
-      s.what, s.reference, s.symbol, s.exact, series,
-      e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0], ends[1]);
+      "The limits taken in order, {} ({} {} {:.4f}): {}then eps -> 0{}: {} (observed order {:.2f}), {:.4f} / {:.4f} "
+      "with the orders 1 / 2{}. ",
+      s.what, s.reference, s.symbol, s.exact, series, m > 3 ? " from the finest three widths" : "",
+      e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0], ends[1], coarse);
 }
 
-// The bridge's pressure: widths 1.5 dr of 24 / 36 / 54 columns, each on three grids refined by 1.5
-// (121.5 -> 122 columns).
-std::string bridge_limit(SceneContext& ctx, const Case& k) {
-  return ordered_limit(ctx, {fmt::format("pressure, theta {:.0f}/{:.0f}", k.ti, k.tj),
-                             "P",
-                             "Young-Laplace",
-                             meniscus(k, 0.1).pressure,
-                             {24, 36, 54},
-                             1.5,
-                             [&](int n, double cahn) { return hold(k, n, cahn).pressure; },
-                             fmt::format("dyn-static-bridge-sharp-limit-{:.0f}-{:.0f}.csv", k.ti, k.tj)});
+// The bridge's pressure: widths 1.5 dr of `coarsest` columns (24 / 36 / 54, and 81 for 30/30), each on three grids
+// refined by 1.5 (121.5 -> 122 columns). 30/30's fourth width showed that its coarsest three were not yet in the
+// asymptotic range in eps (the scene's text).
+std::string bridge_limit(SceneContext& ctx, const Case& k, const std::vector<int>& coarsest) {
+  return ordered_limit(
+      ctx, {fmt::format("pressure, theta {:.0f}/{:.0f}", k.ti, k.tj), "P", "Young-Laplace", meniscus(k, 0.1).pressure,
+            coarsest, 1.5, [&](int n, double cahn) { return hold(k, n, cahn).pressure; },
+            fmt::format("dyn-static-bridge-sharp-limit-{:.0f}-{:.0f}.csv", k.ti, k.tj)});
 }
 
 // The 30/30 bridge's pressure at the fixed width eps = 1.5 dr of 36 columns (the ordered limit's middle
@@ -237,7 +245,8 @@ std::string profile_resolution(SceneContext& ctx) {
              "Richardson P = {:.4f}, GCI {:.1f} %). ",
              p_yl, fmt::format("{:.4f}", fmt::join(p_cahn, " / ")), fmt::format("{}", fmt::join(cahns, " / ")),
              fmt::format("{:.4f}", fmt::join(p2, " / ")), c.q, c.order, c.limit, 100.0 * c.gci) +
-         bridge_limit(ctx, k) + fixed_width_sweep(ctx) + bridge_limit(ctx, Case{20, 40, 0.0});
+         bridge_limit(ctx, k, {24, 36, 54, 81}) + fixed_width_sweep(ctx) +
+         bridge_limit(ctx, Case{20, 40, 0.0}, {24, 36, 54});
 }
 
 // The x in [lo, hi] where the increasing function f reaches `target` (bisection to round-off).
@@ -366,6 +375,47 @@ CapSeries cap_series(SceneContext& ctx, const CapShape& shape, double a, const s
       at30};
 }
 
+// A thicker 30 deg cap on the plate (radius 0.9) on the tied grids of 54 / 81 columns and at the fixed width
+// eps = 1.5 dr of 54 columns on 54 / 81 / 122: whether the default width's error on the plate is the cap's
+// thinness or the resolution of eps = 1.5 cells, which the tied grids carry unchanged.
+std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate) {
+  constexpr double kProbedShift = 5.5;  // % in the caps' P from the scaled condition (probed at 98c6711, the text)
+  const double a = 0.9, cahn0 = GridParams{}.cahn, r_out = GridParams{}.r_out, eps = cahn0 * r_out / 54;
+  const std::vector<int> grids{54, 81, 122};
+  std::vector<double> fixed, tied;
+  for (int n : grids)
+    fixed.push_back(100.0 * hold_cap(plate, a, 30.0, n, eps * n / r_out, square_rows(n)).pressure_error);
+  tied = {fixed[0], 100.0 * hold_cap(plate, a, 30.0, 81, cahn0, square_rows(81)).pressure_error};
+  const Convergence c = richardson(fixed[0], fixed[1], fixed[2], 1.5);
+  ctx.write_csv("dyn-static-bridge-thick-plate-cap.csv",
+                {{"columns (-)", {54.0, 81.0, 122.0}},
+                 {"pressure error at eps fixed (%)", fixed},
+                 {"pressure error at eps = 1.5 dr (%)", {tied[0], tied[1], std::nan("")}}});
+  return fmt::format(
+      "A thicker 30 deg cap on the plate (radius {}, {:.1f} eps thick on the axis at {} columns) shows why: with the "
+      "width tied to the grid its pressure error is {:+.2f} / {:+.2f} % on {} / {} columns, while at eps = {:.4f} R "
+      "fixed it is {:+.2f} / {:+.2f} / {:+.2f} % on {} / {} / {} columns ({}). So at the default width most of the "
+      "plate cap's error is the resolution of eps = {} cells, which the tied grids carry unchanged, not the cap's "
+      "thinness. Part of that resolution error is the condition's own: across the wall face, where the profile is "
+      "tanh in the distance along the interface's normal, the face mean asks a difference delta (1 - phi_f^2), "
+      "delta = cos(theta) dz / (sqrt(2) eps), where the profile has 2 tanh(delta / 2) at the contact line, 1 + "
+      "delta^2 / 12 times less (1.4 % in cos(theta) at 30 deg and eps = 1.5 dz: the angle 1.4 deg smaller). Scaled "
+      "by 2 tanh(delta / 2) / delta (probed at 98c6711, the code not kept), the condition moved the caps' "
+      "pressure by +5.4 to +5.7 %: the radius 0.5 cap to -0.54 / +0.73 % on 54 / 81 columns and the radius 0.9 cap "
+      "to +1.91 / +2.15 %, and the 30/30 bridge's P on 54 columns from 0.9585 to 1.0117 (Young-Laplace 0.9722). "
+      "That is {} the thick cap's resolution error on {} columns ({:+.2f} %, its tied error less its grid-converged "
+      "error at that width), so another error of the resolution, of the opposite sign, remains; which one is not "
+      "yet known.",
+      a, plate.thickness(a, wp::core::deg_to_rad(30.0)) / eps, grids[0], tied[0], tied[1], grids[0], grids[1], eps,
+      fixed[0], fixed[1], fixed[2], grids[0], grids[1], grids[2],
+      c.monotone ? fmt::format("ratio of differences {:.2f}, observed order {:.2f}, grid-converged {:+.2f} %", c.q,
+                               c.order, c.limit)
+                 : std::string("not monotone"),
+      cahn0,
+      c.monotone ? fmt::format("{:.1f} times", kProbedShift / std::abs(tied[0] - c.limit)) : std::string("more than"),
+      grids[0], c.monotone ? tied[0] - c.limit : tied[0]);
+}
+
 // The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) on the sphere at
 // 30 / 60 / 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the
 // pressure from) and on the plate at 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36),
@@ -427,11 +477,9 @@ std::string sessile_caps(SceneContext& ctx) {
       "{:+.1f} % on the sphere and {:+.1f} % on the plate; before the wetting condition's correction at 96c6979 "
       "(the report at e189bfb) they were -2.2 % and -1.6 %, and the plate's cap was +0.9 % on 81 columns. The "
       "correction takes the condition's (1 - phi^2) on the wall face, which made the bridges' fixed-width series "
-      "converge; why it lowers the plate cap's pressure at the default width (a smaller angle, by about a degree) "
-      "is not yet known (not probed: the face's phi and the wall row's differ most at the contact line, where the "
-      "profile across the wall row is steepest). The limits taken in order (above) give the exact cap on the "
-      "sphere; the plate has no fixed-width series here. Probed before the correction, with the former pressure mean "
-      "(2bbd857): "
+      "converge, and it left the plate cap's pressure low at the default width (a smaller angle, by about a degree). "
+      "{} The limits taken in order (above) give the exact cap on the sphere. Probed before the correction, with "
+      "the former pressure mean (2bbd857): "
       "at eps / dr = 2 and 2.67 the same extrapolation gave -0.5 % and +0.3 % (72 / 108 and 96 / 144 columns); "
       "the apex angle's deficit grew with the wall's slope at the contact line (0.2 / 1.0 / 1.3 deg for caps of "
       "radius 0.3 / 0.45 / 0.6, where the sphere slopes 12 / 20 / 32 deg, on 54 columns), which we read then as a "
@@ -445,7 +493,7 @@ std::string sessile_caps(SceneContext& ctx) {
       "was not kept). For small angles on spheres use at least 2 cells across the interface (`--interface-cells "
       "2`).",
       cahn0, grids[grids.size() - 2], grids.back(), fixed_ratio(at30, grids), fixed_ratio(on_plate.at30, plate_grids),
-      cahn0);
+      thick_plate_cap(ctx, plate), cahn0);
   return fmt::format(
       "Sessile caps (exact P = 2 / a; pressure errors in %; apex angle: the contact angle of the exact cap with the "
       "model's volume and apex height; pressure angle: with its volume and radius 2 / P) {}; {}. At a fixed volume "
