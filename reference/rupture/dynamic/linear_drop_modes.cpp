@@ -53,8 +53,8 @@ struct RadialGrid {
 // The spherical Laplacian times the control volume, (r^2 q')' dr, with no flux at r = 0 and the wall.
 double flux_laplacian(const RadialGrid& g, const Vec& q, int j) {
   double s = 0.0;
-  if (j < g.n) s += std::pow(g.face_out(j), 2) * (q[j + 1] - q[j]) / g.h;
-  if (j > 0) s -= std::pow(g.face_in(j), 2) * (q[j] - q[j - 1]) / g.h;
+  if (j < g.n) s += g.conductance_out(j) * (q[j + 1] - q[j]);
+  if (j > 0) s -= g.conductance_in(j) * (q[j] - q[j - 1]);
   return s;
 }
 
