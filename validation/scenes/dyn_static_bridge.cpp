@@ -133,12 +133,12 @@ std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
                                                    g.order, s.symbol, g.limit, 100 * g.gci)
                                      : fmt::format("not monotone: the finest grid's {} is taken", s.symbol));
   }
-  // eps -> 0: Richardson with the formal orders 1 and 2 and with the observed order bracket the limit.
+  // eps -> 0: Richardson with the formal orders 1 and 2 bracket the limit; the observed order's value is reported
+  // (inside [1, 2] it lies between them, outside it is no bound: order 0.15 took the cap's range to +13 %).
   const std::size_t m = limits.size();
   const Convergence e = richardson(limits[m - 3], limits[m - 2], limits[m - 1], eps_ratio);
   std::vector<double> ends{richardson_limit(limits[m - 2], limits[m - 1], eps_ratio, 1.0),
                            richardson_limit(limits[m - 2], limits[m - 1], eps_ratio, 2.0)};
-  if (e.monotone) ends.push_back(e.limit);
   const double margin = grid_gci[m - 1] * std::abs(limits[m - 1]);
   const double lo = *std::min_element(ends.begin(), ends.end()) - margin,
                hi = *std::max_element(ends.begin(), ends.end()) + margin;
@@ -147,8 +147,9 @@ std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
           (m > 3 ? " over the finest three widths" : "") + ") against " + s.reference,
       fmt::format("{:.4f} in [{:.4f}, {:.4f}]", s.exact, lo, hi),
       fmt::format("{:.4f}", e.monotone ? e.limit : limits[m - 1]), s.exact >= lo && s.exact <= hi,
-      "the range of the eps -> 0 extrapolations with the formal orders 1 and 2 and the observed order, widened by "
-      "the finest width's grid convergence index (Roache, factor of safety 1.25)");
+      "the range of the eps -> 0 extrapolations with the formal orders 1 and 2, widened by the finest width's grid "
+      "convergence index (Roache, factor of safety 1.25); until the report at 98c6711 the range also took in the "
+      "observed order's extrapolation");
   ctx.write_csv(
       s.csv,
       {{"eps (R)", widths}, {fmt::format("grid-converged {} (-)", s.symbol), limits}, {"grid GCI (-)", grid_gci}});
@@ -396,16 +397,25 @@ std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate) {
       "width tied to the grid its pressure error is {:+.2f} / {:+.2f} % on {} / {} columns, while at eps = {:.4f} R "
       "fixed it is {:+.2f} / {:+.2f} / {:+.2f} % on {} / {} / {} columns ({}). So at the default width most of the "
       "plate cap's error is the resolution of eps = {} cells, which the tied grids carry unchanged, not the cap's "
-      "thinness. Part of that resolution error is the condition's own: across the wall face, where the profile is "
-      "tanh in the distance along the interface's normal, the face mean asks a difference delta (1 - phi_f^2), "
-      "delta = cos(theta) dz / (sqrt(2) eps), where the profile has 2 tanh(delta / 2) at the contact line, 1 + "
-      "delta^2 / 12 times less (1.4 % in cos(theta) at 30 deg and eps = 1.5 dz: the angle 1.4 deg smaller). Scaled "
-      "by 2 tanh(delta / 2) / delta (probed at 98c6711, the code not kept), the condition moved the caps' "
-      "pressure by +5.4 to +5.7 %: the radius 0.5 cap to -0.54 / +0.73 % on 54 / 81 columns and the radius 0.9 cap "
-      "to +1.91 / +2.15 %, and the 30/30 bridge's P on 54 columns from 0.9585 to 1.0117 (Young-Laplace 0.9722). "
-      "That is {} the thick cap's resolution error on {} columns ({:+.2f} %, its tied error less its grid-converged "
-      "error at that width), so another error of the resolution, of the opposite sign, remains; which one is not "
-      "yet known.",
+      "thinness. Which error of the resolution it is, is not yet known. The condition's local error is not it: "
+      "across the wall face, where the profile is tanh in the distance along the interface's normal, the face mean "
+      "asks a difference delta (1 - phi_f^2), delta = cos(theta) dz / (sqrt(2) eps), where the profile has 2 "
+      "tanh(delta / 2) at the contact line, 1 + delta^2 / 12 times less (1.4 % in cos(theta) at 30 deg and eps = 1.5 "
+      "dz: the angle 1.4 deg smaller). Scaled by 2 tanh(delta / 2) / delta (probed at 98c6711, the code not kept), "
+      "the condition moved the caps' pressure by +5.4 to +5.7 %: the radius 0.5 cap to -0.54 / +0.73 % on 54 / 81 "
+      "columns and the radius 0.9 cap to +1.91 / +2.15 %, and the 30/30 bridge's P on 54 columns from 0.9585 to "
+      "1.0117 (Young-Laplace 0.9722). That is {} the thick cap's resolution error on {} columns ({:+.2f} %, its tied "
+      "error less its grid-converged error at that width). The face mean's wall energy is exact on the grid, which "
+      "is why: on a plate the wall row's equation is the variation of a wall energy F(phi_w) whose jump between the "
+      "phases is the integral of (1 - phi_f^2) (1 - delta phi_f) dphi_f over [-1, 1], 4 / 3 as in the continuum for "
+      "any delta, so the scaling took delta^2 / 12 off Young's wall energy. The discrete interface's own tension is "
+      "a candidate: at eps = 1.5 dr a planar interface has sigma_h = 0.9924 sigma (dyn-interface-pinning), so "
+      "Young's law on the grid, cos(theta_h) = cos(theta) sigma / sigma_h, makes the angle 0.76 deg smaller at 30 "
+      "deg. With the wall energy scaled by sigma_h / sigma instead (probed at 4aded06, the code not kept) the radius "
+      "0.5 cap was -2.90 / -1.70 % on 54 / 81 columns and the radius 0.9 cap -0.49 / -0.33 %, but the 30/30 "
+      "bridge's P on 54 columns rose from 0.9585 to 0.9934, past Young-Laplace by +2.2 %, and the tied S* at Ca = "
+      "0.01 (dyn-grid-study) by +0.004 (0.7074 / 0.7198 / 0.7269 on 32 / 48 / 72 columns). Neither scaling is "
+      "taken: each is probed on these cases only.",
       a, plate.thickness(a, wp::core::deg_to_rad(30.0)) / eps, grids[0], tied[0], tied[1], grids[0], grids[1], eps,
       fixed[0], fixed[1], fixed[2], grids[0], grids[1], grids[2],
       c.monotone ? fmt::format("ratio of differences {:.2f}, observed order {:.2f}, grid-converged {:+.2f} %", c.q,
