@@ -383,10 +383,11 @@ std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate) {
   constexpr double kProbedShift = 5.5;  // % in the caps' P from the scaled condition (probed at 98c6711, the text)
   const double a = 0.9, cahn0 = GridParams{}.cahn, r_out = GridParams{}.r_out, eps = cahn0 * r_out / 54;
   const std::vector<int> grids{54, 81, 122};
-  std::vector<double> fixed, tied;
+  std::vector<double> fixed;
   for (int n : grids)
     fixed.push_back(100.0 * hold_cap(plate, a, 30.0, n, eps * n / r_out, square_rows(n)).pressure_error);
-  tied = {fixed[0], 100.0 * hold_cap(plate, a, 30.0, 81, cahn0, square_rows(81)).pressure_error};
+  // on 54 columns the fixed width is 1.5 dr: that run is the tied grid's too
+  const std::vector<double> tied{fixed[0], 100.0 * hold_cap(plate, a, 30.0, 81, cahn0, square_rows(81)).pressure_error};
   const Convergence c = richardson(fixed[0], fixed[1], fixed[2], 1.5);
   ctx.write_csv("dyn-static-bridge-thick-plate-cap.csv",
                 {{"columns (-)", {54.0, 81.0, 122.0}},

@@ -96,11 +96,11 @@ enum class PhaseAdvection { van_leer, central };
 // Cahn-Hilliard step alone (the integral of phi conserved to round-off).
 enum class VolumeConstraint { none, interface_shift };
 
-// The grid and the phase-field resolution.
 // The widest interface in cells that GridParams accepts: a fixed eps held over four grids of ratio 1.5
 // from 1.5 cells reaches 1.5 * 1.5^3 = 5.06 cells (dyn-grid-study).
 constexpr double kMaxCahn = 8.0;
 
+// The grid and the phase-field resolution.
 struct GridParams {
   int nr = 96;           // cells in r, [8, 2048]
   int nz = 64;           // cells between the walls, [8, 2048]
