@@ -179,9 +179,9 @@ std::string bridge_limit(SceneContext& ctx, const Case& k, const std::vector<int
             fmt::format("dyn-static-bridge-sharp-limit-{:.0f}-{:.0f}.csv", k.ti, k.tj)});
 }
 
-// The 30/30 bridge's pressure at the fixed width eps = 1.5 dr of 36 columns (the ordered limit's middle
-// width, whose series there is not monotone) on three more grids, eps / dr = 2, 2.67, 3.54 (48 / 64 / 85
-// columns), and what was found behind it (probed).
+// The 30/30 bridge's pressure at the fixed width eps = 1.5 dr of 36 columns (the ordered limit's second width,
+// whose series there was not monotone before the wetting condition's correction at 96c6979) on three more grids,
+// eps / dr = 2, 2.67, 3.54 (48 / 64 / 85 columns), and what was found behind it (probed).
 std::string fixed_width_sweep(SceneContext& ctx) {
   const Case k{30, 30, 0.0};
   const double r_out = GridParams{}.r_out, eps = GridParams{}.cahn * r_out / 36;
