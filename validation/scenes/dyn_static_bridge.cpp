@@ -8,6 +8,7 @@
 
 #include "framework/convergence.hpp"
 #include "framework/scene.hpp"
+#include "rupture/dynamic/discrete_interface_tension.hpp"
 #include "rupture/dynamic/dynamic_bridge.hpp"
 #include "rupture/young_laplace_bridge.hpp"
 #include "scenes/dynamic_ladder.hpp"
@@ -111,10 +112,18 @@ struct LimitStudy {
   std::string csv;
 };
 
-std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
+struct LimitResult {
+  std::string text;
+  std::vector<std::vector<double>> values;  // per width, the value on its three grids
+  std::vector<double> limits;               // per width, its grid-converged value
+  bool exact_in_range;                      // the check's verdict
+};
+
+LimitResult ordered_limit(SceneContext& ctx, const LimitStudy& s) {
   const double r_out = GridParams{}.r_out, c0 = GridParams{}.cahn, r = s.grid_ratio;
   const double eps_ratio = static_cast<double>(s.coarsest[1]) / s.coarsest[0];
   std::vector<double> widths, limits, grid_gci;
+  std::vector<std::vector<double>> values;
   std::string series;
   for (int n0 : s.coarsest) {
     const double eps = c0 * r_out / n0;
@@ -126,7 +135,7 @@ std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
                                "{:.4g}, {:.4g}, {:.4g})",
                                s.what, eps, c0, c0 * r, c0 * r * r),
                    "> 1", g.q, g.monotone, "Richardson extrapolation needs monotone convergence");
-    widths.push_back(eps), limits.push_back(g.limit), grid_gci.push_back(g.gci);
+    widths.push_back(eps), limits.push_back(g.limit), grid_gci.push_back(g.gci), values.push_back(v);
     series += fmt::format("eps = {:.4f} R: {} = {:.4f} / {:.4f} / {:.4f} on {} / {} / {} columns ({}); ", eps, s.symbol,
                           v[0], v[1], v[2], grids[0], grids[1], grids[2],
                           g.monotone ? fmt::format("observed order {:.2f}, grid-converged {} = {:.4f}, GCI {:.2f} %",
@@ -145,11 +154,14 @@ std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
   ctx.check_true(
       s.what + ": sharp-interface limit (grid-converged at each eps, then eps -> 0" +
           (m > 3 ? " over the finest three widths" : "") + ") against " + s.reference,
-      fmt::format("{:.4f} in [{:.4f}, {:.4f}]", s.exact, lo, hi),
-      fmt::format("{:.4f}", e.monotone ? e.limit : limits[m - 1]), s.exact >= lo && s.exact <= hi,
-      "the range of the eps -> 0 extrapolations with the formal orders 1 and 2, widened by the finest width's grid "
-      "convergence index (Roache, factor of safety 1.25); until the report at 98c6711 the range also took in the "
-      "observed order's extrapolation");
+      fmt::format("{:.4f} ({})", s.exact, s.reference),
+      fmt::format("[{:.4f}, {:.4f}]: {:.4f} / {:.4f} with the orders 1 / 2, +- {:.4f}", lo, hi, ends[0], ends[1],
+                  margin),
+      s.exact >= lo && s.exact <= hi,
+      "the exact value must lie in the range of the eps -> 0 extrapolations with the formal orders 1 and 2, widened "
+      "by the finest width's grid convergence index (Roache, factor of safety 1.25); until the report at 98c6711 the "
+      "range also took in the observed order's extrapolation, and until the report at cde774c this column showed "
+      "the observed order's extrapolation, not the range");
   ctx.write_csv(
       s.csv,
       {{"eps (R)", widths}, {fmt::format("grid-converged {} (-)", s.symbol), limits}, {"grid GCI (-)", grid_gci}});
@@ -162,21 +174,23 @@ std::string ordered_limit(SceneContext& ctx, const LimitStudy& s) {
         c.monotone ? fmt::format("{:.4f}", c.limit) : std::string("not monotone"), c.order,
         richardson_limit(limits[1], limits[2], eps_ratio, 1.0), richardson_limit(limits[1], limits[2], eps_ratio, 2.0));
   }
-  return fmt::format(
-      "The limits taken in order, {} ({} {} {:.4f}): {}then eps -> 0{}: {} (observed order {:.2f}), {:.4f} / {:.4f} "
-      "with the orders 1 / 2{}. ",
-      s.what, s.reference, s.symbol, s.exact, series, m > 3 ? " from the finest three widths" : "",
-      e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0], ends[1], coarse);
+  return {fmt::format("The limits taken in order, {} ({} {} {:.4f}): {}then eps -> 0{}: {} (observed order {:.2f}), "
+                      "{:.4f} / {:.4f} with the orders 1 / 2{}. ",
+                      s.what, s.reference, s.symbol, s.exact, series, m > 3 ? " from the finest three widths" : "",
+                      e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0],
+                      ends[1], coarse),
+          values, limits, s.exact >= lo && s.exact <= hi};
 }
 
 // The bridge's pressure: widths 1.5 dr of `coarsest` columns (24 / 36 / 54, and 81 for 30/30), each on three grids
 // refined by 1.5 (121.5 -> 122 columns). 30/30's fourth width showed that its coarsest three were not yet in the
 // asymptotic range in eps (the scene's text).
 std::string bridge_limit(SceneContext& ctx, const Case& k, const std::vector<int>& coarsest) {
-  return ordered_limit(
-      ctx, {fmt::format("pressure, theta {:.0f}/{:.0f}", k.ti, k.tj), "P", "Young-Laplace", meniscus(k, 0.1).pressure,
-            coarsest, 1.5, [&](int n, double cahn) { return hold(k, n, cahn).pressure; },
-            fmt::format("dyn-static-bridge-sharp-limit-{:.0f}-{:.0f}.csv", k.ti, k.tj)});
+  return ordered_limit(ctx, {fmt::format("pressure, theta {:.0f}/{:.0f}", k.ti, k.tj), "P", "Young-Laplace",
+                             meniscus(k, 0.1).pressure, coarsest, 1.5,
+                             [&](int n, double cahn) { return hold(k, n, cahn).pressure; },
+                             fmt::format("dyn-static-bridge-sharp-limit-{:.0f}-{:.0f}.csv", k.ti, k.tj)})
+      .text;
 }
 
 // The 30/30 bridge's pressure at the fixed width eps = 1.5 dr of 36 columns (the ordered limit's second width,
@@ -376,61 +390,69 @@ CapSeries cap_series(SceneContext& ctx, const CapShape& shape, double a, const s
       at30};
 }
 
-// A thicker 30 deg cap on the plate (radius 0.9) on the tied grids of 54 / 81 columns and at the fixed width
-// eps = 1.5 dr of 54 columns on 54 / 81 / 122: whether the default width's error on the plate is the cap's
-// thinness or the resolution of eps = 1.5 cells, which the tied grids carry unchanged.
+// A thicker 30 deg cap on the plate (radius 0.9) in the sharp-interface limit taken in order, as the sphere's cap:
+// widths 1.5 dr of 36 / 54 / 81 columns, each on three grids refined by 4 / 3. The coarsest grid of each width is
+// the tied grid, so the runs also tell whether the default width's error on the plate is the cap's thinness or the
+// resolution of eps = 1.5 cells, which the tied grids carry unchanged.
 std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate) {
   constexpr double kProbedShift = 5.5;  // % in the caps' P from the scaled condition (probed at 98c6711, the text)
-  const double a = 0.9, cahn0 = GridParams{}.cahn, r_out = GridParams{}.r_out, eps = cahn0 * r_out / 54;
-  const std::vector<int> grids{54, 81, 122};
-  std::vector<double> fixed;
-  for (int n : grids)
-    fixed.push_back(100.0 * hold_cap(plate, a, 30.0, n, eps * n / r_out, square_rows(n)).pressure_error);
-  // on 54 columns the fixed width is 1.5 dr: that run is the tied grid's too
-  const std::vector<double> tied{fixed[0], 100.0 * hold_cap(plate, a, 30.0, 81, cahn0, square_rows(81)).pressure_error};
-  const Convergence c = richardson(fixed[0], fixed[1], fixed[2], 1.5);
+  const double a = 0.9, cahn0 = GridParams{}.cahn, r_out = GridParams{}.r_out;
+  const std::vector<int> widths{36, 54, 81};
+  const LimitResult lim = ordered_limit(
+      ctx, {"sessile cap on a plate (radius 0.9), 30 deg, P a / 2", "P a / 2", "the exact cap", 1.0, widths, 4.0 / 3.0,
+            [&](int n, double cahn) { return 1.0 + hold_cap(plate, a, 30.0, n, cahn, square_rows(n)).pressure_error; },
+            "dyn-static-bridge-sharp-limit-plate-cap-30.csv"});
+  std::vector<double> tied, converged;  // pressure errors (%): tied grids, and each width's grid-converged value
+  for (std::size_t k = 0; k < widths.size(); ++k)
+    tied.push_back(100.0 * (lim.values[k][0] - 1.0)), converged.push_back(100.0 * (lim.limits[k] - 1.0));
   ctx.write_csv("dyn-static-bridge-thick-plate-cap.csv",
-                {{"columns (-)", {54.0, 81.0, 122.0}},
-                 {"pressure error at eps fixed (%)", fixed},
-                 {"pressure error at eps = 1.5 dr (%)", {tied[0], tied[1], std::nan("")}}});
+                {{"columns (-)", std::vector<double>(widths.begin(), widths.end())},
+                 {"pressure error at eps = 1.5 dr (%)", tied},
+                 {"grid-converged pressure error at eps = 1.5 dr of these columns (%)", converged}});
+  // Young's law on the grid with the discrete planar tension: cos(theta_h) = cos(theta) sigma / sigma_h
+  const double sigma_h = lattice_potential(cahn0).mean, th = wp::core::deg_to_rad(30.0);
+  const double dtheta = (th - std::acos(std::cos(th) / sigma_h)) * 180.0 / wp::core::pi;
+  const double resolution = tied[1] - converged[1];  // on 54 columns: the tied error less the width's own
   return fmt::format(
       "A thicker 30 deg cap on the plate (radius {}, {:.1f} eps thick on the axis at {} columns) shows why: with the "
-      "width tied to the grid its pressure error is {:+.2f} / {:+.2f} % on {} / {} columns, while at eps = {:.4f} R "
-      "fixed it is {:+.2f} / {:+.2f} / {:+.2f} % on {} / {} / {} columns ({}). So at the default width most of the "
-      "plate cap's error is the resolution of eps = {} cells, which the tied grids carry unchanged, not the cap's "
-      "thinness. Which error of the resolution it is, is not yet known. The condition's local error is not it: "
-      "across the wall face, where the profile is tanh in the distance along the interface's normal, the face mean "
-      "asks a difference delta (1 - phi_f^2), delta = cos(theta) dz / (sqrt(2) eps), where the profile has 2 "
-      "tanh(delta / 2) at the contact line, 1 + delta^2 / 12 times less (1.4 % in cos(theta) at 30 deg and eps = 1.5 "
-      "dz: the angle 1.4 deg smaller). Scaled by 2 tanh(delta / 2) / delta (probed at 98c6711, the code not kept), "
-      "the condition moved the caps' pressure by +5.4 to +5.7 %: the radius 0.5 cap to -0.54 / +0.73 % on 54 / 81 "
-      "columns and the radius 0.9 cap to +1.91 / +2.15 %, and the 30/30 bridge's P on 54 columns from 0.9585 to "
-      "1.0117 (Young-Laplace 0.9722). That is {} the thick cap's resolution error on {} columns ({:+.2f} %, its tied "
-      "error less its grid-converged error at that width). The face mean's wall energy is exact on the grid, which "
-      "is why: on a plate the wall row's equation is the variation of a wall energy F(phi_w) whose jump between the "
-      "phases is the integral of (1 - phi_f^2) (1 - delta phi_f) dphi_f over [-1, 1], 4 / 3 as in the continuum for "
-      "any delta, so the scaling took delta^2 / 12 off Young's wall energy. The discrete interface's own tension is "
-      "a candidate: at eps = 1.5 dr a planar interface has sigma_h = 0.9924 sigma (dyn-interface-pinning), so "
-      "Young's law on the grid, cos(theta_h) = cos(theta) sigma / sigma_h, makes the angle 0.76 deg smaller at 30 "
-      "deg. With the wall energy scaled by sigma_h / sigma instead (probed at 4aded06, the code not kept) the radius "
-      "0.5 cap was -2.90 / -1.70 % on 54 / 81 columns and the radius 0.9 cap -0.49 / -0.33 %, but the 30/30 "
-      "bridge's P on 54 columns rose from 0.9585 to 0.9934, past Young-Laplace by +2.2 %, and the tied S* at Ca = "
-      "0.01 (dyn-grid-study) by +0.004 (0.7074 / 0.7198 / 0.7269 on 32 / 48 / 72 columns). Neither scaling is "
-      "taken: each is probed on these cases only.",
-      a, plate.thickness(a, wp::core::deg_to_rad(30.0)) / eps, grids[0], tied[0], tied[1], grids[0], grids[1], eps,
-      fixed[0], fixed[1], fixed[2], grids[0], grids[1], grids[2],
-      c.monotone ? fmt::format("ratio of differences {:.2f}, observed order {:.2f}, grid-converged {:+.2f} %", c.q,
-                               c.order, c.limit)
-                 : std::string("not monotone"),
-      cahn0,
-      c.monotone ? fmt::format("{:.1f} times", kProbedShift / std::abs(tied[0] - c.limit)) : std::string("more than"),
-      grids[0], c.monotone ? tied[0] - c.limit : tied[0]);
+      "width tied to the grid its pressure error is {:+.2f} / {:+.2f} / {:+.2f} % on {} / {} / {} columns, while at "
+      "each of those widths held fixed it converges under grid refinement, to {:+.2f} / {:+.2f} / {:+.2f} % (the "
+      "limits taken in order, below). So at the default width most of the plate cap's error is the resolution of eps "
+      "= {} cells, which the tied grids carry unchanged, not the cap's thinness; the model's sharp-interface limit "
+      "{} the exact cap. {}Which error of the resolution it is, is not yet known. The condition's local error "
+      "is not it: across the wall face, where the profile is tanh in the distance along the interface's normal, the "
+      "face mean asks a difference delta (1 - phi_f^2), delta = cos(theta) dz / (sqrt(2) eps), where the profile has "
+      "2 tanh(delta / 2) at the contact line, 1 + delta^2 / 12 times less (1.4 % in cos(theta) at 30 deg and eps = "
+      "1.5 dz: the angle 1.4 deg smaller). Scaled by 2 tanh(delta / 2) / delta (probed at 98c6711, the code not "
+      "kept), the condition moved the caps' pressure by +5.4 to +5.7 %: the radius 0.5 cap to -0.54 / +0.73 % on 54 "
+      "/ 81 columns and the radius 0.9 cap to +1.91 / +2.15 %, and the 30/30 bridge's P on 54 columns from 0.9585 to "
+      "1.0117 (Young-Laplace 0.9722). That is {:.1f} times the thick cap's resolution error on {} columns ({:+.2f} %, "
+      "its tied error less its width's grid-converged error). The face mean's wall energy is exact on the grid, "
+      "which is why: on a plate the wall row's equation is the variation of a wall energy F(phi_w) whose jump "
+      "between the phases is the integral of (1 - phi_f^2) (1 - delta phi_f) dphi_f over [-1, 1], 4 / 3 as in the "
+      "continuum for any delta, so the scaling took delta^2 / 12 off Young's wall energy. The discrete interface's "
+      "own tension is a candidate: at eps = {} dr a planar interface aligned with the grid has sigma_h = {:.4f} "
+      "sigma (lattice_potential, dyn-interface-pinning), so Young's law on the grid, cos(theta_h) = cos(theta) sigma "
+      "/ sigma_h, makes the angle {:.2f} deg smaller at 30 deg. With the wall energy scaled by sigma_h / sigma "
+      "instead (probed at 4aded06 and 40ef4a2, the code not kept) the radius 0.5 cap was -2.90 / -1.70 % on 54 / 81 "
+      "columns and the radius 0.9 cap -0.49 / -0.33 %, and the 30 deg cap on the sphere -0.73 / -0.79 / -0.20 % on "
+      "36 / 54 / 81 columns, but the tied 30/30 bridge's P rose to 1.0308 / 1.0024 / 0.9934 / 0.9921 on 24 / 36 / 54 "
+      "/ 81 columns, past Young-Laplace (0.9722) by about +2 % where it was about -1.6 % below it, and the tied S* "
+      "at Ca = 0.01 (dyn-grid-study) by +0.004 (0.7074 / 0.7198 / 0.7269 on 32 / 48 / 72 columns). So on the plate "
+      "the discrete tension accounts for most of the tied error, and on the spheres' sheared grid the bridge's tied "
+      "error is "
+      "about half of what that scaling shifts (probed). Neither scaling is taken: each is probed on these cases only.",
+      a, plate.thickness(a, th) / (cahn0 * r_out / widths[1]), widths[1], tied[0], tied[1], tied[2], widths[0],
+      widths[1], widths[2], converged[0], converged[1], converged[2], cahn0,
+      lim.exact_in_range ? "brackets" : "does not bracket", lim.text, kProbedShift / std::abs(resolution), widths[1],
+      resolution, cahn0, sigma_h, dtheta);
 }
 
 // The wetting condition on the curved wall alone: sessile caps (no neck to amplify an error) on the sphere at
 // 30 / 60 / 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the
 // pressure from) and on the plate at 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36),
-// all on square cells; the 30 deg cap on the sphere also in the sharp-interface limit taken in order, and on
+// all on square cells; the 30 deg caps on the sphere and on the plate (radius 0.9) also in the sharp-interface
+// limit taken in order, and the sphere's on
 // the taller cells of the caps' grid before, as a comparison.
 std::string sessile_caps(SceneContext& ctx) {
   const double a_sphere = 0.45, a_plate = 0.5;  // the caps' radii
@@ -453,7 +475,8 @@ std::string sessile_caps(SceneContext& ctx) {
   };
   const std::string limit =
       ordered_limit(ctx, {"sessile cap on a sphere, 30 deg, P a / 2", "P a / 2", "the exact cap", 1.0, grids, 4.0 / 3.0,
-                          cap_value, "dyn-static-bridge-sharp-limit-cap-30.csv"});
+                          cap_value, "dyn-static-bridge-sharp-limit-cap-30.csv"})
+          .text;
   // the same 30 deg caps on cells 1.5 x taller than wide (the caps' grid before): eps = 1.5 dr is one cell height
   const std::vector<int> tall_grids{grids[1], grids[2]};
   std::vector<CapResult> tall;
