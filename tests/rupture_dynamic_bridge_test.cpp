@@ -235,9 +235,9 @@ TEST(DynamicBridge, ImplicitViscosityFollowsTheExplicitRunWithFewerSteps) {
 
 // Rung 6 (coarse): with the interface width held at eps = 0.05 R, S* hardly moves under refinement:
 // 0.6815 / 0.6796 / 0.6771 on 24 / 36 / 54 columns (0.65 %). These grids are not in the asymptotic range
-// (the differences grow; the scene dyn-grid-study checks the order on 48 / 72 / 108 columns), so the test
-// bounds the change: 1 % is half of the 1.8 % it was with the wetting condition on the wall row's phi
-// (0.6630 / 0.6564 / 0.6511, before 96c6979), whose first-order error in dz / eps this would catch.
+// (the differences grow; the scene dyn-grid-study checks the order on its finest three, 72 / 108 / 162 columns), so the
+// test bounds the change: 1 % is half of the 1.8 % it was with the wetting condition on the wall row's phi (0.6630 /
+// 0.6564 / 0.6511, before 96c6979), whose first-order error in dz / eps this would catch.
 TEST(DynamicBridge, RuptureDistanceHardlyMovesAtFixedInterfaceWidth) {
   // 65 s under the sanitizers, for code the shorter rupture tests run there as well
   if (wp::test::sanitized()) GTEST_SKIP() << "a Release-build physics test";

@@ -211,12 +211,11 @@ constexpr double kProbedAt0167On108 = 0.7186, kProbedAt0167On162 = 0.7170;
 
 // What the mobility holds as eps falls, and whether S* then has a sharp-interface limit: `held` and
 // `fixed_m` are the tied series with M eps and with M held; limit_wide, limit_mid the grid-converged S*
-// at eps_wide and eps_mid (this scene's fixed-width series); the necks read at the gap neck_gap; `fourth` and
-// `fifth` the tied series' fourth and fifth grids (108 x 72, 162 x 108) with M eps held, and neck_mid, neck_fine
-// its neck's convergence over 48 / 72 / 108 and 72 / 108 / 162.
-std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_m, const GridRun& fourth,
-                                const GridRun& fifth, const Convergence& neck_mid, const Convergence& neck_fine,
-                                double limit_wide, double limit_mid, double eps_wide, double eps_mid, double neck_gap) {
+// at eps_wide and eps_mid (this scene's fixed-width series); the necks read at the gap neck_gap; `held` on five
+// grids (32 to 162 columns), and neck_mid, neck_fine its neck's convergence over 48 / 72 / 108 and 72 / 108 / 162.
+std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_m, const Convergence& neck_mid,
+                                const Convergence& neck_fine, double limit_wide, double limit_mid, double eps_wide,
+                                double eps_mid, double neck_gap) {
   const double eps_fine = eps_mid * (eps_mid / eps_wide);  // the probed width: one more step of the same ratio
   const Convergence at_fine = richardson(held.s[2], kProbedAt0167On108, kProbedAt0167On162, 1.5);
   const Convergence widths = richardson(limit_wide, limit_mid, at_fine.limit, eps_wide / eps_mid);
@@ -248,8 +247,8 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "S* rose by about 0.035 each time eps fell by 1.5 (0.6753 / 0.7102 / 0.7463 at eps = 0.0375 / 0.0250 / "
       "0.0167 R, the report at 2ec2692, with the concave part of the double well explicit), as a growth in "
       "log(1 / eps) would. Holding M eps instead (the default, "
-      "with l_d given at eps = {} R), the tied series ({:.4f}, above) {}, and the fourth and fifth grids give "
-      "{:.4f} on 108 x 72 and {:.4f} on 162 x 108 (above). Taken in order (grid-converged at a fixed eps, then eps "
+      "with l_d given at eps = {} R), the tied series ({:.4f}, above) {}. Taken in order (grid-converged at a fixed "
+      "eps, then eps "
       "falling, as for the "
       "static bridge's pressure in dyn-static-bridge): {:.4f} at eps = {:.4f} R and {:.4f} at {:.4f} R (above), and "
       "{:.4f} at {:.4f} R ({}; 108 and 162 columns probed with `--grid 108 --interface-cells 2.25` and `--grid 162 "
@@ -260,7 +259,8 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "largest at eps = dr, it was 0.7230 / 0.7211 / 0.7197, and it rose (0.7569 / 0.7627 / 0.7697, the report at "
       "8a6782f) while the concave part of the double well was explicit, whose drag grows as dt / eps^2. The tied "
       "series' own "
-      "Richardson value ({:.4f}) lies {:.4f} {} the ordered {} ({:.4f}); the 1.5 dr runs differ from their widths' "
+      "Richardson value ({:.4f}, from its finest three grids; {:.4f} from the coarsest three) lies {:.4f} {} the "
+      "ordered {} ({:.4f}); the 1.5 dr runs differ from their widths' "
       "grid-converged S* by {:+.4f} and {:+.4f} at eps = {:.4f} and {:.4f} R: the resolution error of eps = 1.5 "
       "cells, which the tied series carries on every grid, here {:.1f} x smaller at the narrower width. The neck at S "
       "= {} is {:.4f} / {:.4f} "
@@ -269,16 +269,17 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       "ratio of differences {:.2f} over 48 / 72 / 108 columns{}; the fifth, 162 x 108, gives {:.4f}: {:+.1e} from "
       "108 columns, a ratio of differences {:.2f} over 72 / 108 / 162 columns{}.",
       fmt::join(fixed_m.s, " / "), kMobilityReferenceWidth, fmt::join(held.s, " / "),
-      held.conv.monotone
-          ? fmt::format("converges: ratio of differences {:.2f}, observed order {:.2f}", held.conv.q, held.conv.order)
-          : std::string("does not converge on these grids"),
-      fourth.s, fifth.s, limit_wide, eps_wide, limit_mid, eps_mid, at_fine.limit, eps_fine, fine_series, verdict,
-      held.conv.limit, std::abs(held.conv.limit - ordered), held.conv.limit > ordered ? "above" : "below",
+      held.conv.monotone ? fmt::format("converges on its finest three grids: ratio of differences {:.2f}, observed "
+                                       "order {:.2f} (over the coarsest three {:.2f} and {:.2f})",
+                                       held.conv.q, held.conv.order, held.conv_coarse.q, held.conv_coarse.order)
+                         : std::string("does not converge on its finest three grids"),
+      limit_wide, eps_wide, limit_mid, eps_mid, at_fine.limit, eps_fine, fine_series, verdict, held.conv.limit,
+      held.conv_coarse.limit, std::abs(held.conv.limit - ordered), held.conv.limit > ordered ? "above" : "below",
       widths.monotone ? "limit" : "finest width's S*", ordered, held.s[0] - limit_wide, held.s[1] - limit_mid, eps_wide,
       eps_mid, (held.s[0] - limit_wide) / (held.s[1] - limit_mid), neck_gap, held.neck[0], held.neck[1], held.neck[2],
       fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0], held.neck[2] - held.neck[1],
-      held.neck_conv.monotone ? "" : ", not a monotone convergence", fourth.neck, fourth.neck - held.neck[2],
-      neck_mid.q, neck_mid.monotone ? "" : ": not monotone there either", fifth.neck, fifth.neck - fourth.neck,
+      held.neck_conv.monotone ? "" : ", not a monotone convergence", held.neck[3], held.neck[3] - held.neck[2],
+      neck_mid.q, neck_mid.monotone ? "" : ": not monotone there either", held.neck[4], held.neck[4] - held.neck[3],
       neck_fine.q,
       neck_fine.monotone ? fmt::format(" (observed order {:.2f}, Richardson {:.4f}): the neck converges from 72 "
                                        "columns on",
@@ -286,18 +287,33 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
                          : std::string(": not monotone there either"));
 }
 
+// How far S0 + A h^2 + B h^p, fitted to a series' coarsest three grids (h in units of the coarsest dr, ratio
+// 1.5), misses its fourth grid's S*.
+double fourth_grid_miss(const GridSeries& g, double p) {
+  std::vector<double> h2, hp;
+  for (int k = 0; k < 4; ++k) h2.push_back(std::pow(1.5, -2.0 * k)), hp.push_back(std::pow(1.5, -p * k));
+  // the differences between grids take S0 out: two equations for A and B
+  const double a11 = h2[1] - h2[0], a12 = hp[1] - hp[0], a21 = h2[2] - h2[1], a22 = hp[2] - hp[1];
+  const double b1 = g.s[1] - g.s[0], b2 = g.s[2] - g.s[1], det = a11 * a22 - a12 * a21;
+  const double a = (b1 * a22 - a12 * b2) / det, b = (a11 * b2 - a21 * b1) / det;
+  return g.s[2] + a * (h2[3] - h2[2]) + b * (hp[3] - hp[2]) - g.s[3];
+}
+
 // What the wetting condition's correction at 96c6979 changed in this scene's two grid series at fixed widths
 // eps and eps_wide (four grids each) and in the tied neck (the report at 46e2276 had them before it).
 std::string wetting_correction_finding(const GridSeries& fixed, const GridSeries& wide, const GridSeries& sharp,
-                                       const GridRun& fourth, const GridRun& fifth, const Convergence& neck_mid,
-                                       const Convergence& neck_fine, double eps, double eps_wide) {
+                                       const Convergence& neck_mid, const Convergence& neck_fine, double eps,
+                                       double eps_wide) {
   const auto steps = [](const GridSeries& g) {
-    return fmt::format(
-        "{:+.4f}, then {:+.4f}, then {:+.4f} (observed order {:.2f} over the coarsest three, {:.2f} "
-        "over the finest three)",
-        g.s[1] - g.s[0], g.s[2] - g.s[1], g.s[3] - g.s[2], g.conv_coarse.order, g.conv.order);
+    std::vector<std::string> d;
+    for (std::size_t k = 1; k < g.s.size(); ++k) d.push_back(fmt::format("{:+.4f}", g.s[k] - g.s[k - 1]));
+    return fmt::format("{} (observed order {:.2f} over the coarsest three, {:.2f} over the finest three)",
+                       fmt::join(d, ", then "), g.conv_coarse.order, g.conv.order);
   };
   const bool settles = fixed.conv.order <= 2.0 && fixed.conv.order < fixed.conv_coarse.order;
+  const auto alike = [](double a, double b) {
+    return std::max(std::abs(a), std::abs(b)) < 2.0 * std::min(std::abs(a), std::abs(b));
+  };
   return fmt::format(
       "Finding (the wetting condition's correction at 96c6979, solved by Newton steps since 7b0231a, which took a "
       "first-order error in dz / eps out of the wall rows): at eps = {:.4f} R fixed S* now falls by {}, and at "
@@ -307,7 +323,9 @@ std::string wetting_correction_finding(const GridSeries& fixed, const GridSeries
       "The time step does not make that order: halving cfl twice moved S* at eps = "
       "0.0375 R by -1.9e-04, then +6e-06 on 48 columns and by +7e-06, then +5.9e-05 on 72 (probed at 98c6711 with "
       "GridParams::cfl 0.125 and 0.0625), below the grid's differences. Each series starts at 1.5 cells across the "
-      "interface, where terms of higher order in dr / eps are as large as the second-order one. The tied neck at S "
+      "interface; our reading, not shown, is that there terms of higher order in dr / eps are as large as the "
+      "second-order one: S0 + A h^2 + B h^p fitted to the coarsest three grids misses the fourth grid's S* by {:+.1e} "
+      "with p = 3 and by {:+.1e} with p = 4 at eps = {:.4f} R ({:+.1e} and {:+.1e} at {:.4f} R){}. The tied neck at S "
       "= 0.65 moves by {:+.1e}, then {:+.1e} over 48 / 72 / 108 columns (ratio {:.2f}), by {:.2f} % of its value in "
       "all, where it fell before (0.1372 / 0.1360 on 48 / 72 columns): {}; the fifth grid (162 columns) moves it by "
       "{:+.1e}, a ratio {:.2f} over 72 / 108 / 162: {}.",
@@ -323,11 +341,16 @@ std::string wetting_correction_finding(const GridSeries& fixed, const GridSeries
                                 : std::string())
               : fmt::format("the fourth grid leaves it at {:.2f}, so these grids do not reach the asymptotic range",
                             fixed.conv.order),
-      sharp.neck[2] - sharp.neck[1], fourth.neck - sharp.neck[2], neck_mid.q,
-      100.0 * std::abs(fourth.neck - sharp.neck[1]) / fourth.neck,
+      fourth_grid_miss(fixed, 3.0), fourth_grid_miss(fixed, 4.0), eps, fourth_grid_miss(wide, 3.0),
+      fourth_grid_miss(wide, 4.0), eps_wide,
+      alike(fourth_grid_miss(fixed, 3.0), fourth_grid_miss(fixed, 4.0)) ? ", so these grids cannot tell the two forms "
+                                                                          "apart (the misses within a factor 2)"
+                                                                        : "",
+      sharp.neck[2] - sharp.neck[1], sharp.neck[3] - sharp.neck[2], neck_mid.q,
+      100.0 * std::abs(sharp.neck[3] - sharp.neck[1]) / sharp.neck[3],
       neck_mid.monotone ? "monotone"
                         : "not monotone at that level (the check asked of these three in the report at 98c6711 fails)",
-      fifth.neck - fourth.neck, neck_fine.q,
+      sharp.neck[4] - sharp.neck[3], neck_fine.q,
       neck_fine.monotone ? "monotone, so the check, now asked of the finest three, passes"
                          : "not monotone either, so the check, now asked of the finest three, fails");
 }
@@ -346,17 +369,15 @@ void grid_study(SceneContext& ctx) {
   // two widths (the limits taken in order, as for the static bridge's pressure).
   const double eps_wide = 1.5 * GridParams{}.r_out / 32;
   const GridSeries wide = grid_series({32, coarse, medium, fine}, eps_wide, qs.rupture_distance);
-  // The sharp-interface limit: eps = 1.5 dr (the default) on 32 x 21 and the coarse and medium presets,
-  // with the neck at a gap every grid's bridge reaches unbroken (the coarsest ruptures at about 0.69).
+  // The sharp-interface limit: eps = 1.5 dr (the default) on 32 x 21, the three presets and 162 x 108, with the
+  // neck at a gap every grid's bridge reaches unbroken (the coarsest ruptures at about 0.69). S* and the neck are
+  // asked to converge on the finest three grids: on 32 columns (eps = 0.0375 R) the neck at S = 0.65 is 3.7 eps in
+  // radius, about one 10-90 % width of the interface (3.1 eps), so its value there is the interface's structure,
+  // outside the neck's asymptotic range.
   constexpr double kNeckGap = 0.65;
-  const GridSeries sharp = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, 1e-2, kNeckGap);
-  // Two more tied grids, the fine preset (108 x 72) and 162 x 108, for the neck's convergence on the finest three tied
-  // grids: on 32 columns (eps = 0.0375 R) the neck at S = 0.65 is 3.7 eps in radius, about one 10-90 % width of the
-  // interface (3.1 eps), so its value there is the interface's structure, outside the neck's asymptotic range.
-  const GridRun fourth = grid_run(fine, 0.0, qs.rupture_distance, 1e-2, kNeckGap, {});
-  const GridRun fifth = grid_run(finest, 0.0, qs.rupture_distance, 1e-2, kNeckGap, {});
-  const Convergence neck_mid = richardson(sharp.neck[1], sharp.neck[2], fourth.neck, 1.5);
-  const Convergence neck_fine = richardson(sharp.neck[2], fourth.neck, fifth.neck, 1.5);
+  const GridSeries sharp = grid_series({32, coarse, medium, fine, finest}, 0.0, qs.rupture_distance, 1e-2, kNeckGap);
+  const Convergence neck_mid = richardson(sharp.neck[1], sharp.neck[2], sharp.neck[3], 1.5);
+  const Convergence neck_fine = richardson(sharp.neck[2], sharp.neck[3], sharp.neck[4], 1.5);
   // The same at Ca = 1e-3 (We = 0.07), the upper end of the thesis's quasi-static zone (4.8.3.2).
   const GridSeries sharp_slow = grid_series({32, coarse, medium}, 0.0, qs.rupture_distance, 1e-3);
   const GridSeries wide_slow = grid_series({32, coarse, medium}, eps_wide, qs.rupture_distance, 1e-3);
@@ -375,15 +396,16 @@ void grid_study(SceneContext& ctx) {
   ctx.write_csv("dyn-grid-study.csv", {{"cells (-)", fixed.cells}, {"S* (-)", fixed.s}, {"wall seconds (s)", fixed.secs},
                                        {"steps (-)", fixed.steps}, {"volume drift (-)", fixed.drift},
                                        {"liquid put back (-)", fixed.put_back}, {"|S* - S*_Richardson| (-)", err}});
-  ctx.write_csv("dyn-grid-study-sharp-limit.csv",
-                {{"cells (-)", sharp.cells},
-                 {"S* (-)", sharp.s},
-                 {"wall seconds (s)", sharp.secs},
-                 {"volume drift (-)", sharp.drift},
-                 {"liquid put back (-)", sharp.put_back},
+  ctx.write_csv("dyn-grid-study-sharp-limit.csv", {{"cells (-)", sharp.cells},
+                                                   {"S* (-)", sharp.s},
+                                                   {"wall seconds (s)", sharp.secs},
+                                                   {"volume drift (-)", sharp.drift},
+                                                   {"liquid put back (-)", sharp.put_back},
+                                                   {fmt::format("neck at S = {} (-)", kNeckGap), sharp.neck}});
+  ctx.write_csv("dyn-grid-study-sharp-variants.csv",
+                {{"cells (-)", sharp_constant.cells},
                  {"S* constant mobility (-)", sharp_constant.s},
                  {"liquid put back constant mobility (-)", sharp_constant.put_back},
-                 {fmt::format("neck at S = {} (-)", kNeckGap), sharp.neck},
                  {"S* mobility fixed (-)", sharp_fixed.s},
                  {fmt::format("neck at S = {} mobility fixed (-)", kNeckGap), sharp_fixed.neck},
                  {"S* Ca = 1e-3 (-)", sharp_slow.s},
@@ -402,11 +424,11 @@ void grid_study(SceneContext& ctx) {
               false,
               {{"eps = " + fmt::format("{:.3f}", eps) + " R", "dyn-grid-study.csv", "cells (-)", "S* (-)", "points"},
                {tied, "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* (-)", "points"},
-               {tied + ", constant mobility", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* constant mobility (-)",
-                "points"},
-               {tied + ", mobility fixed (M eps falls)", "dyn-grid-study-sharp-limit.csv", "cells (-)",
+               {tied + ", constant mobility", "dyn-grid-study-sharp-variants.csv", "cells (-)",
+                "S* constant mobility (-)", "points"},
+               {tied + ", mobility fixed (M eps falls)", "dyn-grid-study-sharp-variants.csv", "cells (-)",
                 "S* mobility fixed (-)", "points"},
-               {tied + ", Ca = 1e-3", "dyn-grid-study-sharp-limit.csv", "cells (-)", "S* Ca = 1e-3 (-)", "points"},
+               {tied + ", Ca = 1e-3", "dyn-grid-study-sharp-variants.csv", "cells (-)", "S* Ca = 1e-3 (-)", "points"},
                {"eps = " + fmt::format("{:.4f}", eps_wide) + " R", "dyn-grid-study-wide.csv", "cells (-)",
                 "S* Ca = 0.01 (-)", "points"},
                {"eps = " + fmt::format("{:.4f}", eps_wide) + " R, Ca = 1e-3", "dyn-grid-study-wide-slow.csv",
@@ -424,9 +446,14 @@ void grid_study(SceneContext& ctx) {
                  "with dt ~ h^1.5 (capillary limit), so the observed order of S* lies between 1 and 2 in the "
                  "asymptotic range; asked of the finest three since the coarsest starts at 1.5 cells across the "
                  "interface (the wetting correction's finding below)");
-  ctx.check_true("S* converges as " + tied + " falls with the grid (sharp-interface limit), Ca = 0.01", "> 1",
-                 sharp.conv.q, sharp.conv.monotone,
-                 "the model's own limit: without it S* depends on the interface width");
+  ctx.check_true(fmt::format("S* converges as {} falls with the grid (sharp-interface limit) on the finest three tied "
+                             "grids ({} / {} / {}), Ca = 0.01",
+                             tied, medium, fine, finest),
+                 "> 1", sharp.conv.q, sharp.conv.monotone,
+                 fmt::format("the model's own limit: without it S* depends on the interface width; asked of the "
+                             "finest three, as the other series are (32 / {} / {}, asked until the report at cde774c: "
+                             "ratio of differences {:.2f})",
+                             coarse, medium, sharp.conv_coarse.q));
   ctx.check_true(
       fmt::format("the neck radius at S = {} converges as {} falls with the grid on the finest three tied "
                   "grids ({} / {} / {}), Ca = 0.01",
@@ -448,17 +475,18 @@ void grid_study(SceneContext& ctx) {
   ctx.thesis_states("Table 4-3 (Ca ~ 1.4e-5): S* = 0.638 / 0.634 / 0.633 on grids of 5040 / 10800 / 24300 cells.");
   ctx.we_got(fmt::format(
       "At Ca = 0.01 (quasi-static S* {:.4f}). With the interface width fixed at eps = {:.4f} R, {}. At eps = {:.4f} "
-      "R fixed, {}. With {}, {}; the neck at S = {} is {:.4f} / {:.4f} / {:.4f} (ratio of differences {:.2f}, "
-      "observed order {:.2f}, Richardson {:.4f}). With {} and the mobility M fixed (not M eps), {}; the neck at S = "
+      "R fixed, {}. With {}, {}; the neck at S = {} is {} (ratio of differences {:.2f}, "
+      "observed order {:.2f}, Richardson {:.4f} over the finest three). With {} and the mobility M fixed (not M eps), "
+      "{}; the neck at S = "
       "{} is {:.4f} / {:.4f} / {:.4f}. With {} and a constant mobility, {}. At Ca = 1e-3 with {}, {}. At Ca = 1e-3 "
       "with eps = {:.4f} R fixed, {}.",
       qs.rupture_distance, eps, describe(fixed), eps_wide, describe(wide), tied, describe(sharp), kNeckGap,
-      sharp.neck[0], sharp.neck[1], sharp.neck[2], sharp.neck_conv.q, sharp.neck_conv.order, sharp.neck_conv.limit,
-      tied, describe(sharp_fixed), kNeckGap, sharp_fixed.neck[0], sharp_fixed.neck[1], sharp_fixed.neck[2], tied,
+      fmt::format("{:.4f}", fmt::join(sharp.neck, " / ")), neck_fine.q, neck_fine.order, neck_fine.limit, tied,
+      describe(sharp_fixed), kNeckGap, sharp_fixed.neck[0], sharp_fixed.neck[1], sharp_fixed.neck[2], tied,
       describe(sharp_constant), tied, describe(sharp_slow), eps_wide, describe(wide_slow)));
-  ctx.we_got(sharp_limit_finding(sharp, sharp_fixed, fourth, fifth, neck_mid, neck_fine, wide.conv.limit,
-                                 fixed.conv.limit, eps_wide, eps, kNeckGap));
-  ctx.we_got(wetting_correction_finding(fixed, wide, sharp, fourth, fifth, neck_mid, neck_fine, eps, eps_wide));
+  ctx.we_got(sharp_limit_finding(sharp, sharp_fixed, neck_mid, neck_fine, wide.conv.limit, fixed.conv.limit, eps_wide,
+                                 eps, kNeckGap));
+  ctx.we_got(wetting_correction_finding(fixed, wide, sharp, neck_mid, neck_fine, eps, eps_wide));
   const Convergence& cm = sharp_constant.conv;
   ctx.we_got(fmt::format(
       "Finding: the constant weight keeps M itself as eps falls (its sharp-interface limit is bulk diffusion, "
