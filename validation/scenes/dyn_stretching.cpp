@@ -279,12 +279,15 @@ std::string sharp_limit_finding(const GridSeries& held, const GridSeries& fixed_
       eps_mid, (held.s[0] - limit_wide) / (held.s[1] - limit_mid), neck_gap, held.neck[0], held.neck[1], held.neck[2],
       fixed_m.neck[0], fixed_m.neck[1], fixed_m.neck[2], held.neck[1] - held.neck[0], held.neck[2] - held.neck[1],
       held.neck_conv.monotone ? "" : ", not a monotone convergence", held.neck[3], held.neck[3] - held.neck[2],
-      neck_mid.q, neck_mid.monotone ? "" : ": not monotone there either", held.neck[4], held.neck[4] - held.neck[3],
-      neck_fine.q,
+      neck_mid.q,
+      neck_mid.monotone         ? ""
+      : held.neck_conv.monotone ? ": not monotone there"
+                                : ": not monotone there either",
+      held.neck[4], held.neck[4] - held.neck[3], neck_fine.q,
       neck_fine.monotone ? fmt::format(" (observed order {:.2f}, Richardson {:.4f}): the neck converges from 72 "
                                        "columns on",
                                        neck_fine.order, neck_fine.limit)
-                         : std::string(": not monotone there either"));
+                         : std::string(neck_mid.monotone ? ": not monotone there" : ": not monotone there either"));
 }
 
 // How far S0 + A h^2 + B h^p, fitted to a series' coarsest three grids (h in units of the coarsest dr, ratio
