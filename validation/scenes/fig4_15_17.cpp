@@ -144,13 +144,27 @@ void fig_4_15_17(SceneContext& ctx) {
       fmt::format("On {} x {} cells, from the Young-Laplace equilibrium at 0.8 of the quasi-static S*, the implicit "
                   "viscous term; the thesis's We = 1e-4 read as We = 0.01. {}",
                   nr, 2 * nr / 3, failures.empty() ? std::string() : "Runs that failed: " + failures));
+  std::vector<double> contact;  // cases 2 and 3: the contact line's r at 0.8 S* and at S* (Young-Laplace)
+  for (const Case& c : {kCases[1], kCases[2]}) {
+    const YoungLaplaceBridge yl(angles(c.volume, c.theta, c.theta));
+    const double s_qs = yl.rupture().rupture_distance;
+    for (double s : {0.8 * s_qs, s_qs}) contact.push_back(std::sin(yl.equilibrium(s).filling_angle_i));
+  }
   ctx.we_got(fmt::format(
       "Finding: the thesis's asymptotes for cases 2 and 3 ({:.2f} / {:.2f}) lie above both its simplified model and "
       "the exact quasi-static S* ({:.3f} / {:.3f}, Young-Laplace), by {} / {}: even a converged solver that reaches "
       "the quasi-static limit at low Ca, We and Bo would not meet them (quasi-static-asymptotes compares them "
       "further). Case 1's asymptote is {} from Young-Laplace. Here cases 2 and 3 give S* {:.3f} / {:.3f} on {} x {} "
-      "cells, {} / {} from Young-Laplace. Their contact lines lie at r = 0.55-0.7, near the outer boundary r_out = "
-      "0.8 where the sphere-fitted cells are most skewed. With eps = dr (the default before the lattice potential "
+      "cells, {} / {} from Young-Laplace. Their contact lines lie at r = {:.2f}-{:.2f} and {:.2f}-{:.2f} from 0.8 S* "
+      "to S* (Young-Laplace), toward the outer boundary r_out = 0.8 where the sphere-fitted cells are most skewed "
+      "and tallest. Finding (probed at b10fc2d, outside the report): there the wetting condition's limiter acts "
+      "(phi_f taken nearer the wall row where C = cos(theta) h / (sqrt(2) eps) > 0.75, h the wall cell's height "
+      "normal to the wall; dynamic_bridge.cpp). At case 3's contact line, located where the phi = 0 crossings of "
+      "the two wall rows extrapolate to the wall, C rises from 0.73 at S = 0.65 to 0.90 at rupture on 32 x 21 cells "
+      "(C is the same on every grid with eps tied to dr). With the limiter's threshold raised to 0.95, where it "
+      "does not act in this run, S* is 0.8452 on 32 x 21 and 0.8402 on 48 x 32 cells, against 0.8380 / 0.8323 "
+      "with it: the limiter lowers case 3's S* by about 0.9 %, a tenth of its distance from Young-Laplace. With eps = "
+      "dr (the default before the lattice potential "
       "made it 1.5 dr, dyn-interface-pinning) case 2 ruptured below the quasi-static S* (0.661) and case 3 blew up "
       "near its contact line; probed then with the walls held still from the exact equilibrium at 0.8 S* (the code "
       "was not kept), the neck of V = 0.2, 20 deg settled 3 % thin on 32 x 21 cells and 1.2 % on 48 x 32 (V = 0.3, "
@@ -158,7 +172,7 @@ void fig_4_15_17(SceneContext& ctx) {
       kCases[1].asymptote_we_bo, kCases[2].asymptote_we_bo, young_laplace[1], young_laplace[2],
       pct(kCases[1].asymptote_we_bo, young_laplace[1]), pct(kCases[2].asymptote_we_bo, young_laplace[2]),
       pct(kCases[0].asymptote_we_bo, young_laplace[0]), ours[1], ours[2], nr, 2 * nr / 3,
-      pct(ours[1], young_laplace[1]), pct(ours[2], young_laplace[2])));
+      pct(ours[1], young_laplace[1]), pct(ours[2], young_laplace[2]), contact[0], contact[1], contact[2], contact[3]));
 }
 
 const SceneInfo kInfo{"fig4-15-17", "S* against We, Ca and Bo for the cases (0.1, 30), (0.2, 20), (0.3, 10 deg)",
