@@ -1,14 +1,15 @@
 // The reproduce pipeline: verdict schema, summary, bad data files and unknown scenes.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 
-#include "framework/scene.hpp"
 #include "framework/report.hpp"
+#include "framework/scene.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -76,4 +77,35 @@ TEST(Reproduce, StatusRule) {
             "no-data");
   EXPECT_EQ(wp::validation::scene_status({Check{"a", 1, 2, 0, "", false}, Check{"b", 1, nullptr, nullptr, "", {}}}),
             "fail");
+}
+
+namespace {
+// A scene of this test only: two whole runs, one with an error and one without.
+void whole_runs(wp::validation::SceneContext& ctx) {
+  ctx.timing({"a run", 1.5, 2.5e-3, "a reference"});
+  ctx.timing({"the reference run", 12.0, std::nullopt, "none: it is the reference"});
+  ctx.check_true("ran", "yes", "yes", true, "");
+}
+WP_REGISTER_SCENE(wp::validation::SceneInfo{"test-whole-runs", "whole runs", "none"}, whole_runs);
+}  // namespace
+
+TEST(Reproduce, WholeRunsReachTheSpeedTable) {
+  const fs::path out = fresh_dir("runs");
+  wp::validation::ReproduceOptions opt;
+  opt.scene_ids = {"test-whole-runs"};
+  opt.out_dir = out;
+  opt.verbose = false;
+  ASSERT_EQ(wp::validation::reproduce(opt), 0);
+  std::ifstream in(out / "scenes" / "test-whole-runs" / "verdict.json");
+  const auto v = nlohmann::json::parse(in);
+  ASSERT_EQ(v["timings"].size(), 2u);
+  EXPECT_EQ(v["timings"][1]["rel_error"], nullptr);
+  std::ifstream md_in(out / "REPORT.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Speed against error"), std::string::npos);  // no benchmarks: the section still opens
+  EXPECT_NE(md.find("| [test-whole-runs](#test-whole-runs) | a run | 1.5 | 2.50e-03 | a reference |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| the reference run | 12 | - | none: it is the reference |"), std::string::npos) << md;
+  fs::remove_all(out);
 }

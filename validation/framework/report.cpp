@@ -79,6 +79,12 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, const st
             {"full", opt.full}, {"commit", commit}, {"thesis_states", ctx.thesis_text()}, {"we_got", ctx.got_text()},
             {"figures", json::array()}};
   for (const auto& c : checks) v["checks"].push_back(check_to_json(c));
+  v["timings"] = json::array();
+  for (const auto& t : ctx.timings())
+    v["timings"].push_back({{"run", t.run},
+                            {"seconds", t.seconds},
+                            {"rel_error", t.rel_error ? json(*t.rel_error) : json(nullptr)},
+                            {"reference", t.reference}});
   for (const auto& f : ctx.figures()) {
     v["figures"].push_back(f.file);
     figures.push_back(figure_to_json(f, dir));
@@ -163,6 +169,22 @@ std::string speed_section(const fs::path& bench_json) {
   return md + "\n";
 }
 
+// The scenes' whole runs (Timing), after the benchmarks: cost and error side by side, as each scene measured them.
+std::string whole_run_section(const std::vector<json>& verdicts) {
+  std::string rows;
+  for (const auto& v : verdicts)
+    for (const auto& t : v.value("timings", json::array()))
+      rows += fmt::format("| [{0}](#{0}) | {1} | {2:.3g} | {3} | {4} |\n", v["scene"].get<std::string>(),
+                          escape(t["run"]), t["seconds"].get<double>(),
+                          t["rel_error"].is_null() ? "-" : fmt::format("{:.2e}", t["rel_error"].get<double>()),
+                          escape(t["reference"]));
+  if (rows.empty()) return "";
+  return "Whole runs in the scenes (wall time, single-threaded, on the machine and in the run that wrote the "
+         "scene's verdict; the error against the reference named, `-` where the run is that reference):\n\n"
+         "| scene | run | wall time (s) | relative error | against |\n|---|---|---|---|---|\n" +
+         rows + "\n";
+}
+
 void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene>& all) {
   std::vector<json> verdicts;
   for (const auto& s : all) {
@@ -191,7 +213,8 @@ void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene
     md += fmt::format("| [{0}](#{0}) | {1} | {2} | {3:.3g} | {4} |\n", v["scene"].get<std::string>(),
                       v["title"].get<std::string>(), status_badge(v["status"]), v["runtime_s"].get<double>(),
                       v["full"].get<bool>() ? "full" : "fast");
-  md += "\n" + speed_section(opt.out_dir / "benchmarks.json");
+  const std::string bench = speed_section(opt.out_dir / "benchmarks.json"), runs = whole_run_section(verdicts);
+  md += "\n" + (bench.empty() && !runs.empty() ? std::string("## Speed against error\n\n") : bench) + runs;
   for (const auto& v : verdicts) {
     const std::string id = v["scene"];
     md += fmt::format("## {}\n\n**{}** ({}). Status: {}; runtime {:.3g} s.\n\n", id, v["title"].get<std::string>(),

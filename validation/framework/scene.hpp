@@ -37,6 +37,15 @@ struct Figure {
   std::vector<Series> series;
 };
 
+// A whole run's wall time and its error, for the report's speed table (measured where the run is made, never
+// asserted: speed checks are the scene's own, with their reasons).
+struct Timing {
+  std::string run;                  // what was run, e.g. "rupture, 72 x 48 cells, eps = 0.025 R"
+  double seconds = 0.0;             // wall time, single-threaded
+  std::optional<double> rel_error;  // against `reference`; nullopt where there is none (`reference` says why)
+  std::string reference;            // what the error is measured against
+};
+
 struct SceneInfo {
   std::string id;          // e.g. "fig2-3"
   std::string title;       // one line
@@ -66,19 +75,22 @@ public:
   // A statement (a trend, an inequality) that holds or not; expected/actual are described.
   void check_true(std::string name, nlohmann::json expected, nlohmann::json actual, bool pass, std::string reason);
   void no_data(std::string name, nlohmann::json expected, std::string reason);
+  void timing(Timing t) { timings_.push_back(std::move(t)); }
 
   const std::vector<Check>& checks() const { return checks_; }
   const std::vector<Figure>& figures() const { return figures_; }
   const std::vector<std::string>& thesis_text() const { return thesis_; }
   const std::vector<std::string>& got_text() const { return got_; }
+  const std::vector<Timing>& timings() const { return timings_; }
 
-private:
+ private:
   SceneInfo info_;
   std::filesystem::path out_dir_, data_dir_;
   bool full_;
   std::vector<Check> checks_;
   std::vector<Figure> figures_;
   std::vector<std::string> thesis_, got_;
+  std::vector<Timing> timings_;
 };
 
 using SceneFn = std::function<void(SceneContext&)>;

@@ -472,6 +472,14 @@ void grid_study(SceneContext& ctx) {
       wide_slow.conv.q, wide_slow.conv.monotone,
       "Richardson extrapolation needs monotone convergence; Ca = 1e-3 is the upper end of the thesis's quasi-static "
       "zone, where its Table 4-3 was run");
+  // The speed table's rows: each run's cost and its distance from its series' Richardson S* (finest three grids).
+  for (const auto& [g, width] : {std::pair{&fixed, fmt::format("eps = {:.4f} R fixed", eps)}, std::pair{&sharp, tied}})
+    for (std::size_t k = 0; k < g->s.size(); ++k)
+      ctx.timing({fmt::format("rupture at Ca = 0.01 (V 0.1, 30/30), {:.0f} cells, {}", g->cells[k], width), g->secs[k],
+                  g->conv.monotone ? std::optional<double>(std::abs(g->s[k] / g->conv.limit - 1.0)) : std::nullopt,
+                  g->conv.monotone
+                      ? fmt::format("the series' Richardson S* {:.4f} (its finest three grids)", g->conv.limit)
+                      : std::string("none: the series' finest three grids are not monotone")});
   const double medium_secs = sharp.secs[2];
   ctx.check_true("medium-grid (72 x 48) rupture run at Ca = 0.01 under 30 s", "< 30 s", medium_secs, medium_secs < 30.0,
                  "issue 6 speed target (wall time of this run, single-threaded, on the machine that wrote the report)");
