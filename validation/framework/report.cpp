@@ -180,7 +180,7 @@ std::string whole_run_section(const std::vector<json>& verdicts) {
                           escape(t["reference"]));
   if (rows.empty()) return "";
   return "Whole runs in the scenes (wall time, single-threaded, on the machine and in the run that wrote the "
-         "scene's verdict; the error against the reference named, `-` where the run is that reference):\n\n"
+         "scene's verdict; the error against the reference named, `-` where there is none):\n\n"
          "| scene | run | wall time (s) | relative error | against |\n|---|---|---|---|---|\n" +
          rows + "\n";
 }
