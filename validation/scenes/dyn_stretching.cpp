@@ -314,7 +314,9 @@ std::string wetting_correction_finding(const GridSeries& fixed, const GridSeries
                        fmt::join(d, ", then "), g.conv_coarse.order, g.conv.order);
   };
   const bool settles = fixed.conv.order <= 2.0 && fixed.conv.order < fixed.conv_coarse.order;
-  const auto alike = [](double a, double b) {
+  const double miss3 = fourth_grid_miss(fixed, 3.0), miss4 = fourth_grid_miss(fixed, 4.0);
+  const double wide3 = fourth_grid_miss(wide, 3.0), wide4 = fourth_grid_miss(wide, 4.0);
+  const auto alike = [](double a, double b) {  // within a factor 2
     return std::max(std::abs(a), std::abs(b)) < 2.0 * std::min(std::abs(a), std::abs(b));
   };
   return fmt::format(
@@ -344,11 +346,10 @@ std::string wetting_correction_finding(const GridSeries& fixed, const GridSeries
                                 : std::string())
               : fmt::format("the fourth grid leaves it at {:.2f}, so these grids do not reach the asymptotic range",
                             fixed.conv.order),
-      fourth_grid_miss(fixed, 3.0), fourth_grid_miss(fixed, 4.0), eps, fourth_grid_miss(wide, 3.0),
-      fourth_grid_miss(wide, 4.0), eps_wide,
-      alike(fourth_grid_miss(fixed, 3.0), fourth_grid_miss(fixed, 4.0)) ? ", so these grids cannot tell the two forms "
-                                                                          "apart (the misses within a factor 2)"
-                                                                        : "",
+      miss3, miss4, eps, wide3, wide4, eps_wide,
+      alike(miss3, miss4) && alike(wide3, wide4)
+          ? ", so these grids cannot tell the two forms apart (the misses within a factor 2)"
+          : "",
       sharp.neck[2] - sharp.neck[1], sharp.neck[3] - sharp.neck[2], neck_mid.q,
       100.0 * std::abs(sharp.neck[3] - sharp.neck[1]) / sharp.neck[3],
       neck_mid.monotone ? "monotone"
