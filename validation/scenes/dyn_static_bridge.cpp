@@ -151,13 +151,14 @@ LimitResult ordered_limit(SceneContext& ctx, const LimitStudy& s) {
   const double margin = grid_gci[m - 1] * std::abs(limits[m - 1]);
   const double lo = *std::min_element(ends.begin(), ends.end()) - margin,
                hi = *std::max_element(ends.begin(), ends.end()) + margin;
+  const bool inside = s.exact >= lo && s.exact <= hi;
   ctx.check_true(
       s.what + ": sharp-interface limit (grid-converged at each eps, then eps -> 0" +
           (m > 3 ? " over the finest three widths" : "") + ") against " + s.reference,
       fmt::format("{:.4f} ({})", s.exact, s.reference),
       fmt::format("[{:.4f}, {:.4f}]: {:.4f} / {:.4f} with the orders 1 / 2, +- {:.4f}", lo, hi, ends[0], ends[1],
                   margin),
-      s.exact >= lo && s.exact <= hi,
+      inside,
       "the exact value must lie in the range of the eps -> 0 extrapolations with the formal orders 1 and 2, widened "
       "by the finest width's grid convergence index (Roache, factor of safety 1.25); until the report at 98c6711 the "
       "range also took in the observed order's extrapolation, and until the report at cde774c this column showed "
@@ -179,7 +180,7 @@ LimitResult ordered_limit(SceneContext& ctx, const LimitStudy& s) {
                       s.what, s.reference, s.symbol, s.exact, series, m > 3 ? " from the finest three widths" : "",
                       e.monotone ? fmt::format("{:.4f}", e.limit) : std::string("not monotone"), e.order, ends[0],
                       ends[1], coarse),
-          values, limits, s.exact >= lo && s.exact <= hi};
+          values, limits, inside};
 }
 
 // The bridge's pressure: widths 1.5 dr of `coarsest` columns (24 / 36 / 54, and 81 for 30/30), each on three grids
@@ -440,8 +441,8 @@ std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate) {
       "/ 81 columns, past Young-Laplace (0.9722) by about +2 % where it was about -1.6 % below it, and the tied S* "
       "at Ca = 0.01 (dyn-grid-study) by +0.004 (0.7074 / 0.7198 / 0.7269 on 32 / 48 / 72 columns). So on the plate "
       "the discrete tension accounts for most of the tied error, and on the spheres' sheared grid the bridge's tied "
-      "error is "
-      "about half of what that scaling shifts (probed). Neither scaling is taken: each is probed on these cases only.",
+      "error is about half of what that scaling shifts (probed). Neither scaling is taken: each is probed on these "
+      "cases only.",
       a, plate.thickness(a, th) / (cahn0 * r_out / widths[1]), widths[1], tied[0], tied[1], tied[2], widths[0],
       widths[1], widths[2], converged[0], converged[1], converged[2], cahn0,
       lim.exact_in_range ? "brackets" : "does not bracket", lim.text, kProbedShift / std::abs(resolution), widths[1],
@@ -452,8 +453,7 @@ std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate) {
 // 30 / 60 / 90 deg on 36 / 54 / 81 columns (24 leave no cell of a thin cap's bulk, phi > 0.9, to read the
 // pressure from) and on the plate at 30 / 60 deg on 54 / 81 (radius 0.5: a thinner cap leaves no bulk on 36),
 // all on square cells; the 30 deg caps on the sphere and on the plate (radius 0.9) also in the sharp-interface
-// limit taken in order, and the sphere's on
-// the taller cells of the caps' grid before, as a comparison.
+// limit taken in order, and the sphere's on the taller cells of the caps' grid before, as a comparison.
 std::string sessile_caps(SceneContext& ctx) {
   const double a_sphere = 0.45, a_plate = 0.5;  // the caps' radii
   const std::vector<int> grids{36, 54, 81};
