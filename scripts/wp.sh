@@ -54,7 +54,7 @@ case "${1:-}" in
     shift
     install_packages "${BUILD_PACKAGES[@]}"
     build build
-    ./build/bin/wetparticles reproduce "$@"
+    ./build/bin/wetparticles reproduce --jobs "$JOBS" "$@"  # a --jobs in "$@" comes later and wins
     ;;
   test)
     install_packages "${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}"

@@ -1,10 +1,11 @@
-// The reproduce pipeline: verdict schema, summary, bad data files and unknown scenes.
+// The reproduce pipeline: verdict schema, summary, bad data files, unknown scenes and scenes run at once.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -108,4 +109,63 @@ TEST(Reproduce, WholeRunsReachTheSpeedTable) {
       << md;
   EXPECT_NE(md.find("| the reference run | 12 | - | none: it is the reference |"), std::string::npos) << md;
   fs::remove_all(out);
+}
+
+namespace {
+// Every file of a scene folder, by name, with the verdict less what depends on the run (its wall time and --jobs).
+std::map<std::string, std::string> scene_files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::ifstream in(e.path(), std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (e.path().filename() == "verdict.json") {
+      auto v = nlohmann::json::parse(text);
+      v.erase("runtime_s"), v.erase("jobs");
+      text = v.dump();
+    }
+    files[e.path().filename().string()] = text;
+  }
+  return files;
+}
+}  // namespace
+
+TEST(Reproduce, JobsGiveTheSameOutputs) {
+  const fs::path one = fresh_dir("jobs1"), two = fresh_dir("jobs2");
+  const std::string scenes = " --no-benchmarks --scene fig2-3 --scene fig4-6 --scene fig2-8 --out ";
+  ASSERT_EQ(run_cli("reproduce" + scenes + one.string()).status, 0);
+  const auto r = run_cli("reproduce --jobs 2" + scenes + two.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* id : {"fig2-3", "fig4-6", "fig2-8"}) {
+    const auto a = scene_files(one / "scenes" / id), b = scene_files(two / "scenes" / id);
+    EXPECT_GT(a.size(), 1u) << id;
+    for (const auto& [name, text] : a) {  // bitwise: CSVs, figures and the verdicts' checks and texts
+      const auto it = b.find(name);
+      EXPECT_TRUE(it != b.end() && it->second == text) << id << "/" << name << " differs or is missing";
+    }
+    EXPECT_EQ(a.size(), b.size()) << id;
+  }
+  std::ifstream in(two / "scenes" / "fig2-3" / "verdict.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["jobs"], 2);
+  EXPECT_TRUE(fs::exists(two / "REPORT.md"));
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
+TEST(Reproduce, JobsPassOnAChildsError) {
+  const fs::path data = fresh_dir("badj"), out = fresh_dir("outj");
+  fs::create_directories(data / "fig2-8");
+  std::ofstream(data / "fig2-8" / "pitois2000_rupture_energy.csv") << "V,W\n0.01,0.45\n0.1\n";
+  const auto r = run_cli("reproduce --jobs 2 --scene fig2-8 --scene fig4-6 --no-benchmarks --data " + data.string() +
+                         " --out " + out.string());
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("pitois2000_rupture_energy.csv:3: row has 1 cells"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("scene(s) fig2-8 did not finish"), std::string::npos) << r.out;
+  fs::remove_all(data);
+  fs::remove_all(out);
+}
+
+TEST(Reproduce, JobsOutOfRangeIsBadInput) {
+  const auto r = run_cli("reproduce --jobs 0 --no-benchmarks --out /tmp/wp_unused");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--jobs = 0 is outside the allowed range [1, 1024]"), std::string::npos) << r.out;
 }

@@ -1,14 +1,20 @@
 #include "framework/report.hpp"
 
 #include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -18,6 +24,8 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+extern char** environ;  // POSIX: the children get the parent's environment
 
 namespace wp::validation {
 namespace {
@@ -74,9 +82,17 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, const st
   std::vector<Check> checks = ctx.checks();
   if (!error.empty()) checks.push_back({"scene ran to completion", "no error", error, "statement", "", false});
   if (checks.empty()) checks.push_back({"scene has checks", "at least one check", "none", "statement", "", false});
-  json v = {{"scene", scene.info.id}, {"title", scene.info.title}, {"thesis_ref", scene.info.thesis_ref},
-            {"status", scene_status(checks)}, {"checks", json::array()}, {"runtime_s", runtime},
-            {"full", opt.full}, {"commit", commit}, {"thesis_states", ctx.thesis_text()}, {"we_got", ctx.got_text()},
+  json v = {{"scene", scene.info.id},
+            {"title", scene.info.title},
+            {"thesis_ref", scene.info.thesis_ref},
+            {"status", scene_status(checks)},
+            {"checks", json::array()},
+            {"runtime_s", runtime},
+            {"full", opt.full},
+            {"jobs", opt.run_jobs},
+            {"commit", commit},
+            {"thesis_states", ctx.thesis_text()},
+            {"we_got", ctx.got_text()},
             {"figures", json::array()}};
   for (const auto& c : checks) v["checks"].push_back(check_to_json(c));
   v["timings"] = json::array();
@@ -93,23 +109,98 @@ json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, const st
   return v;
 }
 
-// With --resume: a scene whose verdict was written by this commit in this mode is not run again.
-bool already_done(const ReproduceOptions& opt, const std::string& id, const std::string& commit) {
+// A scene's verdict in the output folder, if there is one that parses.
+std::optional<json> read_verdict(const ReproduceOptions& opt, const std::string& id) {
   std::ifstream in(opt.out_dir / "scenes" / id / "verdict.json");
-  if (!in) return false;
+  if (!in) return std::nullopt;
   try {
     json v;
     in >> v;
-    return v.value("commit", "") == commit && v.value("full", !opt.full) == opt.full &&
-           commit.find("uncommitted") == std::string::npos;
+    return v;
   } catch (const std::exception&) {
-    return false;
+    return std::nullopt;
   }
+}
+
+// With --resume: a scene whose verdict was written by this commit in this mode is not run again.
+bool already_done(const ReproduceOptions& opt, const std::string& id, const std::string& commit) {
+  const auto v = read_verdict(opt, id);
+  return v && v->value("commit", "") == commit && v->value("full", !opt.full) == opt.full &&
+         commit.find("uncommitted") == std::string::npos;
+}
+
+// One child: this binary's `reproduce --child N` for one scene, into the same folder.
+pid_t spawn_scene(const ReproduceOptions& opt, const std::string& id) {
+  std::vector<std::string> args{opt.self_exe.string(),
+                                "reproduce",
+                                "--child",
+                                std::to_string(opt.jobs),
+                                "--no-benchmarks",
+                                "--scene",
+                                id,
+                                "--out",
+                                opt.out_dir.string(),
+                                "--data",
+                                opt.data_dir.string()};
+  if (opt.full) args.push_back("--full");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (const int rc = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ); rc != 0)
+    throw std::runtime_error(fmt::format("reproduce --jobs: cannot start {}: error {}", args[0], rc));
+  return pid;
+}
+
+// The scenes `ids` in child processes, opt.jobs at a time, the longest (by the folder's last verdicts) first. Each
+// scene runs alone in its process as it would one after another, so its outputs are the same. Returns the number
+// that failed; throws after all have ended if a child did not exit cleanly (its scene has no new verdict).
+int run_children(const ReproduceOptions& opt, std::vector<std::string> ids) {
+  const auto last_runtime = [&](const std::string& id) {
+    const auto v = read_verdict(opt, id);
+    return v ? v->value("runtime_s", 0.0) : 0.0;
+  };
+  std::stable_sort(ids.begin(), ids.end(),
+                   [&](const auto& a, const auto& b) { return last_runtime(a) > last_runtime(b); });
+  std::map<pid_t, std::string> running;
+  std::vector<std::string> broken;
+  int failed = 0;
+  std::size_t next = 0;
+  while (next < ids.size() || !running.empty()) {
+    for (; next < ids.size() && running.size() < static_cast<std::size_t>(opt.jobs); ++next) {
+      running[spawn_scene(opt, ids[next])] = ids[next];
+      if (opt.verbose) std::cerr << "scene " << ids[next] << " ... started\n";
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0 && errno == EINTR) continue;
+    if (pid < 0) throw std::runtime_error("reproduce --jobs: waitpid failed");
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const std::string id = it->second;
+    running.erase(it);
+    const auto v = read_verdict(opt, id);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !v) {
+      broken.push_back(id);
+      if (opt.verbose) std::cerr << "scene " << id << " ... did not finish\n";
+      continue;
+    }
+    failed += (*v)["status"] == "fail";
+    if (opt.verbose)
+      std::cerr << "scene " << id << " ... " << (*v)["status"].get<std::string>()
+                << fmt::format(" ({:.2f} s)\n", v->value("runtime_s", 0.0));
+  }
+  if (!broken.empty()) {
+    std::string list;
+    for (const auto& id : broken) list += (list.empty() ? "" : ", ") + id;
+    throw std::runtime_error("reproduce --jobs: scene(s) " + list + " did not finish (their errors are above)");
+  }
+  return failed;
 }
 
 void draw_figures(const json& figures, const fs::path& out_dir) {
   if (figures.empty()) return;
-  const fs::path spec = out_dir / "figures.tmp.json";
+  const fs::path spec = out_dir / fmt::format("figures.{}.tmp.json", getpid());  // a name of its own per process
   core::write_file_atomic(spec, figures.dump());
   const std::string cmd = std::string(WP_PYTHON) + " '" + std::string(WP_PLOT_SCRIPT) + "' '" + spec.string() + "'";
   if (std::system(cmd.c_str()) != 0) std::cerr << "warning: plotting failed (" << cmd << ")\n";
@@ -172,12 +263,15 @@ std::string speed_section(const fs::path& bench_json) {
 // The scenes' whole runs (Timing), after the benchmarks: cost and error side by side, as each scene measured them.
 std::string whole_run_section(const std::vector<json>& verdicts) {
   std::string rows;
-  for (const auto& v : verdicts)
+  for (const auto& v : verdicts) {
+    const int jobs = v.value("jobs", 1);  // the --jobs of the run that wrote the verdict
+    const std::string shared = jobs > 1 ? fmt::format(" (reproduce --jobs {})", jobs) : "";
     for (const auto& t : v.value("timings", json::array()))
-      rows += fmt::format("| [{0}](#{0}) | {1} | {2:.3g} | {3} | {4} |\n", v["scene"].get<std::string>(),
-                          escape(t["run"]), t["seconds"].get<double>(),
+      rows += fmt::format("| [{0}](#{0}) | {1}{2} | {3:.3g} | {4} | {5} |\n", v["scene"].get<std::string>(),
+                          escape(t["run"]), shared, t["seconds"].get<double>(),
                           t["rel_error"].is_null() ? "-" : fmt::format("{:.2e}", t["rel_error"].get<double>()),
                           escape(t["reference"]));
+  }
   if (rows.empty()) return "";
   return "Whole runs in the scenes (wall time, single-threaded, on the machine and in the run that wrote the "
          "scene's verdict; the error against the reference named, `-` where there is none):\n\n"
@@ -293,20 +387,31 @@ int reproduce(const ReproduceOptions& options) {
   const std::string commit = source_commit();
   json figures = json::array();
   std::vector<std::string> input_errors;
-  int failed = 0;
+  std::vector<RegisteredScene> pending;
   for (const auto& s : chosen) {
     if (opt.resume && already_done(opt, s.info.id, commit)) {
       if (opt.verbose) std::cerr << "scene " << s.info.id << " ... done before (--resume)\n";
       continue;
     }
-    if (opt.verbose) std::cerr << "scene " << s.info.id << " ... " << std::flush;
-    const json v = run_one(s, opt, commit, figures, input_errors);
-    failed += v["status"] == "fail";
-    if (opt.verbose) std::cerr << v["status"].get<std::string>() << fmt::format(" ({:.2f} s)\n", v["runtime_s"].get<double>());
+    pending.push_back(s);
   }
-  draw_figures(figures, opt.out_dir);
+  int failed = 0;
+  if (opt.jobs > 1 && pending.size() > 1) {
+    std::vector<std::string> ids;
+    for (const auto& s : pending) ids.push_back(s.info.id);
+    failed = run_children(opt, ids);  // each child draws its scene's figures
+  } else {
+    for (const auto& s : pending) {
+      if (opt.verbose) std::cerr << "scene " << s.info.id << " ... " << std::flush;
+      const json v = run_one(s, opt, commit, figures, input_errors);
+      failed += v["status"] == "fail";
+      if (opt.verbose)
+        std::cerr << v["status"].get<std::string>() << fmt::format(" ({:.2f} s)\n", v["runtime_s"].get<double>());
+    }
+    draw_figures(figures, opt.out_dir);
+  }
   if (!opt.benchmark_exe.empty()) run_benchmarks(opt);
-  write_report(opt, all);
+  if (opt.write_report) write_report(opt, all);
   if (!input_errors.empty()) {
     std::string msg = "bad input data:";
     for (const auto& e : input_errors) msg += "\n  " + e;

@@ -17,6 +17,10 @@ struct ReproduceOptions {
   std::filesystem::path benchmark_exe; // if set and present: its JSON output feeds the speed table
   bool verbose = true;                 // one progress line per scene on stderr
   bool resume = false;                 // skip scenes already written by this commit in this mode
+  int jobs = 1;                        // scenes run at once, each in its own process (single-threaded) if > 1
+  std::filesystem::path self_exe;      // the wetparticles binary, which runs the scenes' processes if jobs > 1
+  bool write_report = true;            // false in a scene's own process: the parent writes the report
+  int run_jobs = 1;                    // the --jobs of the run a scene is part of (recorded in its verdict)
 };
 
 // Returns the number of scenes whose status is "fail". Throws core::InputError (after writing the
