@@ -169,3 +169,24 @@ TEST(Reproduce, JobsOutOfRangeIsBadInput) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("--jobs = 0 is outside the allowed range [1, 1024]"), std::string::npos) << r.out;
 }
+
+namespace {
+void ladder_rung(wp::validation::SceneContext& ctx) { ctx.check_true("ran", "yes", "yes", true, ""); }
+WP_REGISTER_SCENE(wp::validation::SceneInfo{"test-ladder-rung", "a rung", "none", "9z"}, ladder_rung);
+}  // namespace
+
+TEST(Reproduce, LadderScenesGetTheSolverPage) {
+  const fs::path out = fresh_dir("ladder");
+  wp::validation::ReproduceOptions opt;
+  opt.scene_ids = {"test-ladder-rung", "test-whole-runs"};
+  opt.out_dir = out;
+  opt.verbose = false;
+  ASSERT_EQ(wp::validation::reproduce(opt), 0);
+  std::ifstream in(out / "SOLVER.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("| 9z | [test-ladder-rung](REPORT.md#test-ladder-rung) | a rung | **pass** | 1 / 1 |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("test-whole-runs"), std::string::npos) << md;  // no rung: not on the page
+  fs::remove_all(out);
+}

@@ -226,7 +226,8 @@ std::string status_badge(const std::string& s) {
   return s == "pass" ? "**pass**" : s == "fail" ? "**FAIL**" : "**no-data**";
 }
 
-std::string speed_section(const fs::path& bench_json) {
+// The benchmarks' table (those whose names start with `prefix`), under its heading; empty without benchmarks.json.
+std::string speed_section(const fs::path& bench_json, const std::string& prefix = "") {
   std::ifstream in(bench_json);
   if (!in) return "";
   json b;
@@ -247,6 +248,7 @@ std::string speed_section(const fs::path& bench_json) {
       "threads", "iterations", "real_time", "cpu_time", "time_unit", "label", "rel_error", "aggregate_name",
       "aggregate_unit", "error_occurred", "error_message"};
   for (const auto& r : b["benchmarks"]) {
+    if (r.value("name", "").rfind(prefix, 0) != 0) continue;
     const double t = r.value("cpu_time", 0.0);  // CPU time: the machine may be shared
     const std::string unit = r.value("time_unit", "ns");
     const std::string err = r.contains("rel_error") ? fmt::format("{:.2e}", r["rel_error"].get<double>()) : "-";
@@ -261,22 +263,69 @@ std::string speed_section(const fs::path& bench_json) {
 }
 
 // The scenes' whole runs (Timing), after the benchmarks: cost and error side by side, as each scene measured them.
-std::string whole_run_section(const std::vector<json>& verdicts) {
+// `page`: where the scenes' sections are ("" for this page).
+std::string whole_run_section(const std::vector<json>& verdicts, const std::string& page = "") {
   std::string rows;
   for (const auto& v : verdicts) {
     const int jobs = v.value("jobs", 1);  // the --jobs of the run that wrote the verdict
     const std::string shared = jobs > 1 ? fmt::format(" (reproduce --jobs {})", jobs) : "";
     for (const auto& t : v.value("timings", json::array()))
-      rows += fmt::format("| [{0}](#{0}) | {1}{2} | {3:.3g} | {4} | {5} |\n", v["scene"].get<std::string>(),
+      rows += fmt::format("| [{0}]({6}#{0}) | {1}{2} | {3:.3g} | {4} | {5} |\n", v["scene"].get<std::string>(),
                           escape(t["run"]), shared, t["seconds"].get<double>(),
                           t["rel_error"].is_null() ? "-" : fmt::format("{:.2e}", t["rel_error"].get<double>()),
-                          escape(t["reference"]));
+                          escape(t["reference"]), page);
   }
   if (rows.empty()) return "";
   return "Whole runs in the scenes (wall time, single-threaded, on the machine and in the run that wrote the "
          "scene's verdict; the error against the reference named, `-` where there is none):\n\n"
          "| scene | run | wall time (s) | relative error | against |\n|---|---|---|---|---|\n" +
          rows + "\n";
+}
+
+// Checks passed / checks, of a verdict.
+std::string passed(const json& v) {
+  int ok = 0;
+  for (const auto& c : v["checks"]) ok += c["pass"].is_boolean() && c["pass"].get<bool>();
+  return fmt::format("{} / {}", ok, v["checks"].size());
+}
+
+// SOLVER.md: the dynamic bridge solver's page (issue 6), its verification ladder in rung order with each rung's
+// status, the solver's time-step benchmarks, the ladder's whole runs and its figures; the texts stay in REPORT.md.
+void write_solver_page(const ReproduceOptions& opt, const std::vector<RegisteredScene>& all,
+                       const std::map<std::string, json>& verdicts, const std::string& commit) {
+  std::vector<RegisteredScene> ladder;
+  for (const auto& s : all)
+    if (!s.info.rung.empty() && verdicts.count(s.info.id)) ladder.push_back(s);
+  if (ladder.empty()) return;
+  std::stable_sort(ladder.begin(), ladder.end(),
+                   [](const auto& a, const auto& b) { return a.info.rung < b.info.rung; });
+  std::string md =
+      "# The dynamic bridge solver: verification ladder\n\n"
+      "Written by `wetparticles reproduce`; produced by commit `" +
+      commit +
+      "`. The axisymmetric Cahn-Hilliard-Navier-Stokes solver of a liquid bridge between separating "
+      "spheres (`reference/rupture/dynamic/`, `wetparticles bridge-dynamic`), checked rung by rung on "
+      "problems with known answers. Each scene's text, checks and reasons are in "
+      "[REPORT.md](REPORT.md).\n\n"
+      "| rung | scene | what it checks | status | checks passed | runtime (s) | mode |\n"
+      "|---|---|---|---|---|---|---|\n";
+  std::vector<json> ladder_verdicts;
+  for (const auto& s : ladder) {
+    const json& v = verdicts.at(s.info.id);
+    ladder_verdicts.push_back(v);
+    md += fmt::format("| {} | [{}](REPORT.md#{}) | {} | {} | {} | {:.3g} | {} |\n", s.info.rung, s.info.id, s.info.id,
+                      escape(s.info.title), status_badge(v["status"]), passed(v), v["runtime_s"].get<double>(),
+                      v["full"].get<bool>() ? "full" : "fast");
+  }
+  md += "\n" + speed_section(opt.out_dir / "benchmarks.json", "BM_DynamicBridge") +
+        whole_run_section(ladder_verdicts, "REPORT.md");
+  md += "## Figures\n\n";
+  for (const auto& s : ladder) {
+    md += fmt::format("### Rung {} ({})\n\n", s.info.rung, s.info.id);
+    for (const auto& f : verdicts.at(s.info.id)["figures"])
+      md += fmt::format("![{0}](scenes/{0}/{1})\n\n", s.info.id, f.get<std::string>());
+  }
+  core::write_file_atomic(opt.out_dir / "SOLVER.md", md);
 }
 
 void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene>& all) {
@@ -288,6 +337,8 @@ void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene
     in >> v;
     verdicts.push_back(std::move(v));
   }
+  std::map<std::string, json> by_id;
+  for (const auto& v : verdicts) by_id[v["scene"].get<std::string>()] = v;
   std::map<std::string, int> counts;
   json summary = {{"commit", source_commit()}, {"scenes", json::array()}};
   for (const auto& v : verdicts) {
@@ -300,8 +351,10 @@ void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene
 
   std::string md = "# wetparticles: reproduction report\n\n";
   md += "Written by `wetparticles reproduce`; produced by commit `" + summary["commit"].get<std::string>() + "`. ";
-  md += fmt::format("{} scenes: {} pass, {} fail, {} no-data.\n\n", verdicts.size(), counts["pass"], counts["fail"],
-                    counts["no-data"]);
+  md += fmt::format(
+      "{} scenes: {} pass, {} fail, {} no-data. The dynamic bridge solver's verification ladder has a "
+      "page of its own: [SOLVER.md](SOLVER.md).\n\n",
+      verdicts.size(), counts["pass"], counts["fail"], counts["no-data"]);
   md += "| scene | title | status | runtime (s) | mode |\n|---|---|---|---|---|\n";
   for (const auto& v : verdicts)
     md += fmt::format("| [{0}](#{0}) | {1} | {2} | {3:.3g} | {4} |\n", v["scene"].get<std::string>(),
@@ -333,6 +386,7 @@ void write_report(const ReproduceOptions& opt, const std::vector<RegisteredScene
     md += "\n";
   }
   core::write_file_atomic(opt.out_dir / "REPORT.md", md);
+  write_solver_page(opt, all, by_id, summary["commit"].get<std::string>());
 }
 
 // The speed-against-error benchmarks (wp_bench next to the binary) into benchmarks.json, written whole or not at all.

@@ -50,6 +50,7 @@ struct SceneInfo {
   std::string id;          // e.g. "fig2-3"
   std::string title;       // one line
   std::string thesis_ref;  // section / figure in the thesis
+  std::string rung;        // its rung of the dynamic bridge solver's verification ladder (issue 6), e.g. "4b"
 };
 
 class SceneContext {

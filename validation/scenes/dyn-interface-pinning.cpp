@@ -180,6 +180,6 @@ void run(SceneContext& ctx) {
 
 const SceneInfo kInfo{"dyn-interface-pinning",
                       "Dynamic bridge ladder 1b: the lattice potential of an under-resolved interface",
-                      "issue 6 ladder rung 1 (verification; solver for thesis 4.5)"};
+                      "issue 6 ladder rung 1 (verification; solver for thesis 4.5)", "1b"};
 WP_REGISTER_SCENE(kInfo, run);
 }  // namespace

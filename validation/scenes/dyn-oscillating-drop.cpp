@@ -454,7 +454,8 @@ void run(SceneContext& ctx) {
   resolved_interface(ctx, t_end);
 }
 
-const SceneInfo kInfo{"dyn-oscillating-drop", "Dynamic bridge ladder 2: oscillating drop, Rayleigh frequency and Lamb damping",
-                      "issue 6 ladder rung 2 (verification; solver for thesis 4.5)"};
+const SceneInfo kInfo{"dyn-oscillating-drop",
+                      "Dynamic bridge ladder 2: oscillating drop, Rayleigh frequency and Lamb damping",
+                      "issue 6 ladder rung 2 (verification; solver for thesis 4.5)", "2"};
 WP_REGISTER_SCENE(kInfo, run);
 }  // namespace

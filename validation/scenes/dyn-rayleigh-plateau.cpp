@@ -190,7 +190,8 @@ void run(SceneContext& ctx) {
     }
 }
 
-const SceneInfo kInfo{"dyn-rayleigh-plateau", "Dynamic bridge ladder 3: Rayleigh-Plateau growth rate of a liquid thread",
-                      "issue 6 ladder rung 3 (verification; solver for thesis 4.5)"};
+const SceneInfo kInfo{"dyn-rayleigh-plateau",
+                      "Dynamic bridge ladder 3: Rayleigh-Plateau growth rate of a liquid thread",
+                      "issue 6 ladder rung 3 (verification; solver for thesis 4.5)", "3"};
 WP_REGISTER_SCENE(kInfo, run);
 }  // namespace

@@ -204,6 +204,6 @@ void run(SceneContext& ctx) {
 }
 
 const SceneInfo kInfo{"dyn-static-drop", "Dynamic bridge ladder 1: static drop, Laplace pressure and spurious currents",
-                      "issue 6 ladder rung 1 (verification; solver for thesis 4.5)"};
+                      "issue 6 ladder rung 1 (verification; solver for thesis 4.5)", "1"};
 WP_REGISTER_SCENE(kInfo, run);
 }  // namespace

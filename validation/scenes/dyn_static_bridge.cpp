@@ -291,6 +291,7 @@ void run(SceneContext& ctx) {
       "profile, pressure and force against the exact Young-Laplace model.");
   ctx.we_got(got);
 }
-const SceneInfo kInfo{"dyn-static-bridge", "Dynamic solver, rung 4: a static bridge against Young-Laplace", "4.5 (solver verification)"};
+const SceneInfo kInfo{"dyn-static-bridge", "Dynamic solver, rung 4: a static bridge against Young-Laplace",
+                      "4.5 (solver verification)", "4"};
 WP_REGISTER_SCENE(kInfo, run);
 }  // namespace

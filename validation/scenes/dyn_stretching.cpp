@@ -615,10 +615,14 @@ void contact_line_mobility(SceneContext& ctx) {
                   qs.rupture_distance, held, any_failed ? "the failures listed above; " : ""));
 }
 
-const SceneInfo kMob{"dyn-contact-line-mobility", "Dynamic solver: S* and the liquid moved out of phi > 0 against the contact-line diffusion length", "4.5 (solver sensitivity)"};
+const SceneInfo kMob{"dyn-contact-line-mobility",
+                     "Dynamic solver: S* and the liquid moved out of phi > 0 against the contact-line diffusion length",
+                     "4.5 (solver sensitivity)", "5b"};
 WP_REGISTER_SCENE(kMob, contact_line_mobility);
-const SceneInfo kSlow{"dyn-slow-stretching", "Dynamic solver, rung 5: slow stretching against the quasi-static limit", "Fig. 4-16, 4.5 (solver verification)"};
+const SceneInfo kSlow{"dyn-slow-stretching", "Dynamic solver, rung 5: slow stretching against the quasi-static limit",
+                      "Fig. 4-16, 4.5 (solver verification)", "5"};
 WP_REGISTER_SCENE(kSlow, slow_stretching);
-const SceneInfo kGrid{"dyn-grid-study", "Dynamic solver, rung 6: grid study with observed order (Table 4-3 style)", "Table 4-3"};
+const SceneInfo kGrid{"dyn-grid-study", "Dynamic solver, rung 6: grid study with observed order (Table 4-3 style)",
+                      "Table 4-3", "6"};
 WP_REGISTER_SCENE(kGrid, grid_study);
 }  // namespace

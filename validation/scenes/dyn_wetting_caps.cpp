@@ -357,6 +357,6 @@ void run(SceneContext& ctx) {
   ctx.figure(caps_figure(CapShape{false}, CapShape{true}));
 }
 const SceneInfo kInfo{"dyn-wetting-caps", "Dynamic solver, rung 4b: the wetting condition alone, sessile caps",
-                      "4.5 (solver verification)"};
+                      "4.5 (solver verification)", "4b"};
 WP_REGISTER_SCENE(kInfo, run);
 }  // namespace
