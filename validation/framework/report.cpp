@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -66,6 +67,7 @@ json figure_to_json(const Figure& f, const fs::path& dir) {
 json run_one(const RegisteredScene& scene, const ReproduceOptions& opt, const std::string& commit, json& figures,
              std::vector<std::string>& input_errors) {
   const fs::path dir = opt.out_dir / "scenes" / scene.info.id;
+  fs::remove_all(dir);  // the folder holds what this run writes, nothing left from an earlier one
   fs::create_directories(dir);
   SceneContext ctx(scene.info, dir, opt.data_dir, opt.full);
   const auto t0 = std::chrono::steady_clock::now();
@@ -152,13 +154,14 @@ pid_t spawn_scene(const ReproduceOptions& opt, const std::string& id) {
   return pid;
 }
 
-// The scenes `ids` in child processes, opt.jobs at a time, the longest (by the folder's last verdicts) first. Each
+// The scenes `ids` in child processes, opt.jobs at a time, the longest (by the folder's last verdicts) first, those
+// without a verdict before them. Each
 // scene runs alone in its process as it would one after another, so its outputs are the same. Returns the number
 // that failed; throws after all have ended if a child did not exit cleanly (its scene has no new verdict).
 int run_children(const ReproduceOptions& opt, std::vector<std::string> ids) {
-  const auto last_runtime = [&](const std::string& id) {
+  const auto last_runtime = [&](const std::string& id) {  // a scene never run comes first: it may be long
     const auto v = read_verdict(opt, id);
-    return v ? v->value("runtime_s", 0.0) : 0.0;
+    return v ? v->value("runtime_s", 0.0) : std::numeric_limits<double>::infinity();
   };
   std::stable_sort(ids.begin(), ids.end(),
                    [&](const auto& a, const auto& b) { return last_runtime(a) > last_runtime(b); });

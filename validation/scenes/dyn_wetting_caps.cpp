@@ -195,10 +195,10 @@ std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate, const CapS
   const double sigma_h = lattice_potential(cahn0).mean, th = wp::core::deg_to_rad(30.0);
   const double theta_h = std::acos(std::cos(th) / sigma_h), dtheta = (th - theta_h) * 180.0 / wp::core::pi;
   const double shift = 100.0 * (a / plate.radius(plate.volume(a, th), theta_h) - 1.0);
-  const std::vector<int> span{thin.grids30.front(), thin.grids30.back()};
   ctx.write_csv("dyn-wetting-caps-discrete-tension.csv",
-                {{"columns (-)", std::vector<double>(span.begin(), span.end())},
-                 {"pressure error of the angle sigma_h gives (%)", {shift, shift}}});
+                {{"columns (-)", {static_cast<double>(widths.front()), static_cast<double>(thin.grids30.back())}},
+                 {"pressure error of the angle sigma_h gives (%)", {shift, shift}},
+                 {"the checks' bound (%)", {-3.0, -3.0}}});
   const auto [thin1, thin2] = tied_limit(thin);
   const double resolution = tied[1] - converged[1];  // on 54 columns: the tied error less the width's own
   return fmt::format(
@@ -222,10 +222,10 @@ std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate, const CapS
       "own tension is what remains: at eps = {} dr a planar interface aligned with the grid has sigma_h = {:.4f} "
       "sigma (lattice_potential, dyn-interface-pinning), so Young's law on the grid, cos(theta_h) = cos(theta) sigma "
       "/ sigma_h, makes the angle {:.2f} deg smaller at 30 deg, which at a fixed volume is {:+.2f} % in a plate cap's "
-      "pressure. The radius 0.5 cap's tied series extrapolates to {:+.2f} / {:+.2f} % (orders 1 / 2, above), and the "
-      "radius 0.9 cap's tied errors on {} / {} columns are {:+.2f} / {:+.2f} %: on the plate the default width's "
-      "error tends to the discrete tension's angle, past the 3 % check, so that check fails on every grid and is "
-      "kept as it is. With the wall energy scaled by sigma_h / sigma "
+      "pressure. The radius 0.5 cap's tied series extrapolates to {:+.2f} / {:+.2f} % (orders 1 / 2, above), a range "
+      "that {} it, and the radius 0.9 cap's tied errors on {} / {} columns are {:+.2f} / {:+.2f} %: on the plate "
+      "the default width's error tends to about the discrete tension's angle, just past the 3 % check, so that check "
+      "fails on every grid we can run, and it is kept as it is. With the wall energy scaled by sigma_h / sigma "
       "(probed at 4aded06 and 40ef4a2, the code not kept) the radius 0.5 cap was -2.90 / -1.70 % on 54 / 81 "
       "columns and the radius 0.9 cap -0.49 / -0.33 %, and the 30 deg cap on the sphere -0.73 / -0.79 / -0.20 % on "
       "36 / 54 / 81 columns, but the tied 30/30 bridge's P rose to 1.0308 / 1.0024 / 0.9934 / 0.9921 on 24 / 36 / 54 "
@@ -236,7 +236,8 @@ std::string thick_plate_cap(SceneContext& ctx, const CapShape& plate, const CapS
       a, plate.thickness(a, th) / (cahn0 * r_out / widths[1]), widths[1], tied[0], tied[1], tied[2], widths[0],
       widths[1], widths[2], converged[0], converged[1], converged[2], cahn0,
       lim.exact_in_range ? "contains" : "does not contain", lim.text, kProbedShift / std::abs(resolution), widths[1],
-      resolution, cahn0, sigma_h, dtheta, shift, thin1, thin2, widths[1], widths[2], tied[1], tied[2]);
+      resolution, cahn0, sigma_h, dtheta, shift, thin1, thin2,
+      (shift - thin1) * (shift - thin2) <= 0.0 ? "holds" : "does not hold", widths[1], widths[2], tied[1], tied[2]);
 }
 
 // The wetting condition alone: sessile caps (no neck to amplify an error) on the sphere at 30 / 60 / 90 deg on
@@ -346,6 +347,8 @@ Figure caps_figure(const CapShape& sphere, const CapShape& plate) {
                         "pressure error at eps = 1.5 dr (%)", "points"});
   fig.series.push_back({"plate, 30 deg: the angle sigma_h gives", "dyn-wetting-caps-discrete-tension.csv",
                         "columns (-)", "pressure error of the angle sigma_h gives (%)", "dotted"});
+  fig.series.push_back(
+      {"the checks' bound", "dyn-wetting-caps-discrete-tension.csv", "columns (-)", "the checks' bound (%)", "dotted"});
   return fig;
 }
 
