@@ -160,6 +160,8 @@ TEST(Reproduce, JobsPassOnAChildsError) {
   EXPECT_NE(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("pitois2000_rupture_energy.csv:3: row has 1 cells"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("scene(s) fig2-8 did not finish"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "REPORT.md"));  // written with what finished, before the error
+  EXPECT_TRUE(fs::exists(out / "scenes" / "fig4-6" / "verdict.json"));
   fs::remove_all(data);
   fs::remove_all(out);
 }

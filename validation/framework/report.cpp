@@ -155,10 +155,9 @@ pid_t spawn_scene(const ReproduceOptions& opt, const std::string& id) {
 }
 
 // The scenes `ids` in child processes, opt.jobs at a time, the longest (by the folder's last verdicts) first, those
-// without a verdict before them. Each
-// scene runs alone in its process as it would one after another, so its outputs are the same. Returns the number
-// that failed; throws after all have ended if a child did not exit cleanly (its scene has no new verdict).
-int run_children(const ReproduceOptions& opt, std::vector<std::string> ids) {
+// without a verdict before them. Each scene runs alone in its process as it would one after another, so its outputs
+// are the same. Adds the scenes that failed to `failed` and returns those whose child did not exit cleanly.
+std::vector<std::string> run_children(const ReproduceOptions& opt, std::vector<std::string> ids, int& failed) {
   const auto last_runtime = [&](const std::string& id) {  // a scene never run comes first: it may be long
     const auto v = read_verdict(opt, id);
     return v ? v->value("runtime_s", 0.0) : std::numeric_limits<double>::infinity();
@@ -167,7 +166,6 @@ int run_children(const ReproduceOptions& opt, std::vector<std::string> ids) {
                    [&](const auto& a, const auto& b) { return last_runtime(a) > last_runtime(b); });
   std::map<pid_t, std::string> running;
   std::vector<std::string> broken;
-  int failed = 0;
   std::size_t next = 0;
   while (next < ids.size() || !running.empty()) {
     for (; next < ids.size() && running.size() < static_cast<std::size_t>(opt.jobs); ++next) {
@@ -193,12 +191,7 @@ int run_children(const ReproduceOptions& opt, std::vector<std::string> ids) {
       std::cerr << "scene " << id << " ... " << (*v)["status"].get<std::string>()
                 << fmt::format(" ({:.2f} s)\n", v->value("runtime_s", 0.0));
   }
-  if (!broken.empty()) {
-    std::string list;
-    for (const auto& id : broken) list += (list.empty() ? "" : ", ") + id;
-    throw std::runtime_error("reproduce --jobs: scene(s) " + list + " did not finish (their errors are above)");
-  }
-  return failed;
+  return broken;
 }
 
 void draw_figures(const json& figures, const fs::path& out_dir) {
@@ -453,10 +446,11 @@ int reproduce(const ReproduceOptions& options) {
     pending.push_back(s);
   }
   int failed = 0;
+  std::vector<std::string> broken;  // scenes whose process did not exit cleanly
   if (opt.jobs > 1 && pending.size() > 1) {
     std::vector<std::string> ids;
     for (const auto& s : pending) ids.push_back(s.info.id);
-    failed = run_children(opt, ids);  // each child draws its scene's figures
+    broken = run_children(opt, ids, failed);  // each child draws its scene's figures
   } else {
     for (const auto& s : pending) {
       if (opt.verbose) std::cerr << "scene " << s.info.id << " ... " << std::flush;
@@ -468,7 +462,12 @@ int reproduce(const ReproduceOptions& options) {
     draw_figures(figures, opt.out_dir);
   }
   if (!opt.benchmark_exe.empty()) run_benchmarks(opt);
-  if (opt.write_report) write_report(opt, all);
+  if (opt.write_report) write_report(opt, all);  // with what finished, before any error below
+  if (!broken.empty()) {
+    std::string list;
+    for (const auto& id : broken) list += (list.empty() ? "" : ", ") + id;
+    throw std::runtime_error("reproduce --jobs: scene(s) " + list + " did not finish (their errors are above)");
+  }
   if (!input_errors.empty()) {
     std::string msg = "bad input data:";
     for (const auto& e : input_errors) msg += "\n  " + e;

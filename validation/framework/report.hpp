@@ -24,7 +24,8 @@ struct ReproduceOptions {
 };
 
 // Returns the number of scenes whose status is "fail". Throws core::InputError (after writing the
-// report) if a scene's data file was malformed.
+// report) if a scene's data file was malformed, and std::runtime_error (after writing it too) if a
+// scene's own process under jobs > 1 did not exit cleanly.
 int reproduce(const ReproduceOptions& options);
 
 // Scene status from its checks: "fail" if any fails, else "no-data" if any lacks data, else "pass".
