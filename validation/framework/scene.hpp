@@ -4,11 +4,11 @@
 // validation/scenes/ that registers itself with WP_REGISTER_SCENE; adding one touches no other.
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/tolerance.hpp"
 #include "framework/csv.hpp"
@@ -47,6 +47,11 @@ struct Timing {
 };
 
 struct SceneInfo {
+  SceneInfo(std::string scene_id, std::string one_line, std::string thesis, std::string ladder_rung = "")
+      : id(std::move(scene_id)),
+        title(std::move(one_line)),
+        thesis_ref(std::move(thesis)),
+        rung(std::move(ladder_rung)) {}
   std::string id;          // e.g. "fig2-3"
   std::string title;       // one line
   std::string thesis_ref;  // section / figure in the thesis
