@@ -158,12 +158,13 @@ pid_t spawn_scene(const ReproduceOptions& opt, const std::string& id) {
 // without a verdict before them. Each scene runs alone in its process as it would one after another, so its outputs
 // are the same. Adds the scenes that failed to `failed` and returns those whose child did not exit cleanly.
 std::vector<std::string> run_children(const ReproduceOptions& opt, std::vector<std::string> ids, int& failed) {
-  const auto last_runtime = [&](const std::string& id) {  // a scene never run comes first: it may be long
+  std::map<std::string, double> last_runtime;  // read once; a scene never run comes first: it may be long
+  for (const auto& id : ids) {
     const auto v = read_verdict(opt, id);
-    return v ? v->value("runtime_s", 0.0) : std::numeric_limits<double>::infinity();
-  };
+    last_runtime[id] = v ? v->value("runtime_s", 0.0) : std::numeric_limits<double>::infinity();
+  }
   std::stable_sort(ids.begin(), ids.end(),
-                   [&](const auto& a, const auto& b) { return last_runtime(a) > last_runtime(b); });
+                   [&](const auto& a, const auto& b) { return last_runtime.at(a) > last_runtime.at(b); });
   std::map<pid_t, std::string> running;
   std::vector<std::string> broken;
   std::size_t next = 0;
