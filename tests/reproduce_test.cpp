@@ -23,6 +23,19 @@ fs::path fresh_dir(const std::string& name) {
   fs::create_directories(d);
   return d;
 }
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A data folder whose fig2-8 digitization has a short third line (a row of 1 cell under a header of 2).
+fs::path broken_digitization(const std::string& name) {
+  const fs::path data = fresh_dir(name);
+  fs::create_directories(data / "fig2-8");
+  std::ofstream(data / "fig2-8" / "pitois2000_rupture_energy.csv") << "V,W\n0.01,0.45\n0.1\n";
+  return data;
+}
 }  // namespace
 
 TEST(Reproduce, WritesVerdictSummaryAndReport) {
@@ -55,9 +68,7 @@ TEST(Reproduce, SuppliedDigitizationIsCompared) {
 }
 
 TEST(Reproduce, BrokenDataFileExitsTwoNamingFileAndLine) {
-  const fs::path data = fresh_dir("bad"), out = fresh_dir("out3");
-  fs::create_directories(data / "fig2-8");
-  std::ofstream(data / "fig2-8" / "pitois2000_rupture_energy.csv") << "V,W\n0.01,0.45\n0.1\n";
+  const fs::path data = broken_digitization("bad"), out = fresh_dir("out3");
   const auto r = run_cli("reproduce --scene fig2-8 --no-benchmarks --data " + data.string() + " --out " + out.string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("pitois2000_rupture_energy.csv:3: row has 1 cells, header has 2"), std::string::npos) << r.out;
@@ -101,8 +112,7 @@ TEST(Reproduce, WholeRunsReachTheSpeedTable) {
   const auto v = nlohmann::json::parse(in);
   ASSERT_EQ(v["timings"].size(), 2u);
   EXPECT_EQ(v["timings"][1]["rel_error"], nullptr);
-  std::ifstream md_in(out / "REPORT.md");
-  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  const std::string md = read_text(out / "REPORT.md");
   EXPECT_NE(md.find("## Speed against error"), std::string::npos);  // no benchmarks: the section still opens
   EXPECT_NE(md.find("| [test-whole-runs](#test-whole-runs) | a run | 1.5 | 2.50e-03 | a reference |"),
             std::string::npos)
@@ -116,8 +126,7 @@ namespace {
 std::map<std::string, std::string> scene_files(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::ifstream in(e.path(), std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text = read_text(e.path());
     if (e.path().filename() == "verdict.json") {
       auto v = nlohmann::json::parse(text);
       v.erase("runtime_s"), v.erase("jobs");
@@ -152,9 +161,7 @@ TEST(Reproduce, JobsGiveTheSameOutputs) {
 }
 
 TEST(Reproduce, JobsPassOnAChildsError) {
-  const fs::path data = fresh_dir("badj"), out = fresh_dir("outj");
-  fs::create_directories(data / "fig2-8");
-  std::ofstream(data / "fig2-8" / "pitois2000_rupture_energy.csv") << "V,W\n0.01,0.45\n0.1\n";
+  const fs::path data = broken_digitization("badj"), out = fresh_dir("outj");
   const auto r = run_cli("reproduce --jobs 2 --scene fig2-8 --scene fig4-6 --no-benchmarks --data " + data.string() +
                          " --out " + out.string());
   EXPECT_NE(r.status, 0) << r.out;
@@ -184,8 +191,7 @@ TEST(Reproduce, LadderScenesGetTheSolverPage) {
   opt.out_dir = out;
   opt.verbose = false;
   ASSERT_EQ(wp::validation::reproduce(opt), 0);
-  std::ifstream in(out / "SOLVER.md");
-  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string md = read_text(out / "SOLVER.md");
   EXPECT_NE(md.find("| 9z | [test-ladder-rung](REPORT.md#test-ladder-rung) | a rung | **pass** | 1 / 1 |"),
             std::string::npos)
       << md;
